@@ -1,0 +1,77 @@
+// evodyn info: what an experiment is (task, parameter and bit counts, GA settings),
+// the keys a config may hold, and the known tasks.
+#include <iostream>
+
+#include "command.hpp"
+#include "evodyn/task.hpp"
+
+namespace evodyn::cli {
+namespace {
+
+nlohmann::json describe(const Config& config) {
+  const auto task = make_task(config);
+  const Encoding encoding = make_encoding(config, *task);
+  nlohmann::json j;
+  j["task"] = config.task_name();
+  j["parameters"] = encoding.param_count();
+  j["bits"] = encoding.bit_count();
+  const nlohmann::json all = config.to_json();
+  for (const auto& [key, value] : all.items()) {
+    const auto dot = key.find('.');
+    j[key.substr(0, dot)][key.substr(dot + 1)] = value;
+  }
+  nlohmann::json names = nlohmann::json::array();
+  for (const auto& p : encoding.params()) names.push_back({{"name", p.name}, {"kind", to_string(p.kind)}});
+  j["parameter_list"] = names;
+  return j;
+}
+
+void print_keys(const Schema& schema) {
+  for (const auto& spec : schema.keys()) {
+    std::cout << spec.key << " = ";
+    std::visit([](const auto& v) { std::cout << nlohmann::json(v).dump(); }, spec.default_value);
+    std::cout << "\n    " << spec.doc << "\n";
+  }
+}
+
+CommandRegistrar registrar{"info", "Describe an experiment, the config keys, or the tasks", [](CLI::App& app) {
+  struct Options {
+    ExperimentOptions experiment;
+    bool json = false, keys = false, tasks = false;
+  };
+  auto options = std::make_shared<Options>();
+  options->experiment.add_to(app, false);
+  app.add_flag("--json", options->json, "Print as JSON");
+  app.add_flag("--keys", options->keys, "List every config key with its default (of --config's task if given)");
+  app.add_flag("--tasks", options->tasks, "List the task kinds");
+  return CommandRun([options] {
+    if (options->tasks) {
+      for (const auto& kind : task_kinds()) std::cout << kind.name << "  " << kind.summary << "\n";
+      return 0;
+    }
+    if (options->keys && options->experiment.config_path.empty()) {
+      print_keys(core_schema());
+      return 0;
+    }
+    if (options->experiment.config_path.empty()) throw Error("info: give --config FILE, --keys or --tasks");
+    const Config config = options->experiment.load();
+    if (options->keys) {
+      print_keys(config.schema());
+      return 0;
+    }
+    const nlohmann::json j = describe(config);
+    if (options->json) {
+      std::cout << j.dump(2) << "\n";
+      return 0;
+    }
+    std::cout << "task        " << j["task"].get<std::string>() << "\nparameters  " << j["parameters"]
+              << "\nbits        " << j["bits"] << "\n";
+    for (const auto& section : {"ga", "encoding", "task", "run"})
+      for (const auto& [key, value] : j[section].items())
+        std::cout << section << "." << key << " = " << value.dump() << "\n";
+    return 0;
+  });
+}};
+
+}  // namespace
+}  // namespace evodyn::cli

@@ -1,0 +1,73 @@
+#include <cstdio>
+#include <exception>
+
+#include "command.hpp"
+#include "evodyn/error.hpp"
+
+namespace evodyn::cli {
+namespace {
+
+struct Command {
+  std::string name, summary;
+  CommandSetup setup;
+};
+
+std::vector<Command>& commands() {
+  static std::vector<Command> list;
+  return list;
+}
+
+}  // namespace
+
+CommandRegistrar::CommandRegistrar(std::string name, std::string summary, CommandSetup setup) {
+  commands().push_back({std::move(name), std::move(summary), std::move(setup)});
+}
+
+void ExperimentOptions::add_to(CLI::App& app, bool config_required) {
+  auto* option = app.add_option("--config", config_path, "Experiment config (TOML), e.g. configs/chemotaxis.toml");
+  if (config_required) option->required();
+  app.add_option("--set", assignments, "Override a config key: KEY=VALUE (repeatable)");
+  app.add_option("--seed", seed, "Run seed (run.seed)");
+  app.add_option("--threads", threads, "Evaluation threads, 0 = one per core (run.threads)");
+}
+
+void ExperimentOptions::apply_overrides(Config& config) const {
+  for (const auto& a : assignments) config.set_from_string(a);
+  if (seed) config.set("run.seed", *seed);
+  if (threads) config.set("run.threads", *threads);
+}
+
+Config ExperimentOptions::load() const {
+  Config config = Config::load_file(config_path);
+  apply_overrides(config);
+  return config;
+}
+
+}  // namespace evodyn::cli
+
+int main(int argc, char** argv) {
+  using namespace evodyn::cli;
+  CLI::App app{"evodyn: evolve continuous-time recurrent neural network controllers for MuJoCo bodies"};
+  app.require_subcommand(1);
+  std::vector<std::pair<CLI::App*, CommandRun>> runs;
+  for (auto& command : commands()) {
+    CLI::App* sub = app.add_subcommand(command.name, command.summary);
+    runs.emplace_back(sub, command.setup(*sub));
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    for (auto& [sub, run] : runs)
+      if (sub->parsed()) return run();
+  } catch (const evodyn::Error& e) {
+    std::fprintf(stderr, "evodyn: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "evodyn: internal error: %s\n", e.what());
+    return 2;
+  }
+  return 1;
+}

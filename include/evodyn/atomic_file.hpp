@@ -1,0 +1,12 @@
+#pragma once
+// Output files are written to a temporary sibling and renamed into place, so a
+// reader (or a resumed run) never sees a half-written file.
+#include <filesystem>
+#include <string_view>
+
+namespace evodyn {
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view contents);
+std::string read_file(const std::filesystem::path& path);  // throws Error naming the path
+
+}  // namespace evodyn

@@ -1,0 +1,78 @@
+#pragma once
+// Experiment configuration: a flat set of dotted keys ("ga.mutation_rate") read
+// from TOML, each declared in a Schema with its type, default, bounds and meaning.
+// Unknown keys, wrong types and out-of-range values are errors naming the key.
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace evodyn {
+
+enum class ValueType { Bool, Int, Double, String, DoubleList };
+using Value = std::variant<bool, std::int64_t, double, std::string, std::vector<double>>;
+
+struct KeySpec {
+  std::string key;
+  ValueType type;
+  Value default_value;
+  std::string doc;
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  std::vector<std::string> choices;  // allowed strings, empty = any
+};
+
+class Schema {
+ public:
+  Schema& add(KeySpec spec);
+  const KeySpec* find(const std::string& key) const;
+  const std::vector<KeySpec>& keys() const { return keys_; }
+
+ private:
+  std::vector<KeySpec> keys_;
+};
+
+// The keys every run has (ga.*, encoding.*, run.*, task.name).
+Schema core_schema();
+// core_schema() plus the keys of the named task kind.
+Schema schema_for_task(const std::string& task_name);
+
+class Config {
+ public:
+  // Reads a TOML file; `source` in messages is the path as given.
+  static Config load_file(const std::string& path);
+  static Config from_toml_string(const std::string& text, const std::string& source);
+  // A config saved by to_json() (best.json, checkpoints).
+  static Config from_json(const nlohmann::json& j, const std::string& source);
+  // Defaults of every key for a task kind.
+  static Config defaults(const std::string& task_name);
+
+  // KEY=VALUE with VALUE in TOML syntax (strings may be bare).
+  void set_from_string(const std::string& assignment);
+  void set(const std::string& key, Value value);
+
+  bool get_bool(const std::string& key) const;
+  std::int64_t get_int(const std::string& key) const;
+  double get_double(const std::string& key) const;
+  const std::string& get_string(const std::string& key) const;
+  const std::vector<double>& get_list(const std::string& key) const;
+
+  const std::string& task_name() const { return get_string("task.name"); }
+  const std::string& source() const { return source_; }
+  const Schema& schema() const { return schema_; }
+  nlohmann::json to_json() const;
+
+ private:
+  Config(Schema schema, std::string source);
+  const Value& at(const std::string& key, ValueType type) const;
+  Value checked(const KeySpec& spec, Value value) const;
+
+  Schema schema_;
+  std::string source_;
+  std::map<std::string, Value> values_;
+};
+
+}  // namespace evodyn

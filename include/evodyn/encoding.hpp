@@ -1,0 +1,62 @@
+#pragma once
+// The map from a bit string to real parameters: each parameter owns a fixed number
+// of Gray-coded bits (most significant first) mapped linearly onto its interval,
+// both ends included. Intervals start at the range of the parameter's kind and are
+// narrowed by Dynamic Parameter Encoding during a run.
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace evodyn {
+
+using Bits = std::vector<std::uint8_t>;  // one 0/1 value per locus
+
+enum class ParamKind { TimeConstant, Threshold, Weight, InputWeight };
+const char* to_string(ParamKind kind);
+
+struct ParamSpec {
+  std::string name;  // e.g. "tau[sensor]", "w[inter->motor]"
+  ParamKind kind;
+};
+
+struct Interval {
+  double lo = 0.0;
+  double hi = 1.0;
+};
+
+// Ranges of each parameter kind (the Appendix's defaults).
+struct KindRanges {
+  Interval time_constant{0.5, 5.0};
+  Interval threshold{-4.0, 4.0};
+  Interval weight{-16.0, 16.0};
+  Interval input_weight{-16.0, 16.0};
+  const Interval& of(ParamKind kind) const;
+};
+
+class Encoding {
+ public:
+  Encoding() = default;
+  Encoding(std::vector<ParamSpec> params, int bits_per_param, const KindRanges& ranges);
+
+  int bits_per_param() const { return bits_; }
+  std::size_t param_count() const { return params_.size(); }
+  std::size_t bit_count() const { return params_.size() * static_cast<std::size_t>(bits_); }
+  const std::vector<ParamSpec>& params() const { return params_; }
+  const std::vector<Interval>& intervals() const { return intervals_; }
+  std::vector<Interval>& intervals() { return intervals_; }
+
+  // Integer level of parameter p (0 .. 2^bits - 1), Gray-decoded.
+  std::uint32_t level(std::span<const std::uint8_t> bits, std::size_t p) const;
+  void set_level(std::span<std::uint8_t> bits, std::size_t p, std::uint32_t level) const;
+  double value(std::span<const std::uint8_t> bits, std::size_t p) const;
+  std::vector<double> decode(std::span<const std::uint8_t> bits) const;
+  void decode_into(std::span<const std::uint8_t> bits, std::span<double> out) const;
+
+ private:
+  std::vector<ParamSpec> params_;
+  std::vector<Interval> intervals_;
+  int bits_ = 4;
+};
+
+}  // namespace evodyn

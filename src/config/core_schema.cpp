@@ -1,0 +1,43 @@
+// The keys every experiment has. Names follow GAucsd's parameter file where one
+// exists; defaults are the paper's Appendix settings for chemotaxis.
+#include "evodyn/config.hpp"
+
+namespace evodyn {
+
+Schema core_schema() {
+  using T = ValueType;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  Schema s;
+  s.add({"task.name", T::String, std::string(), "Task kind (evodyn info --tasks lists them)"});
+
+  s.add({"ga.total_trials", T::Int, std::int64_t{48000}, "Evaluation budget; the run stops at the first generation boundary at or past it", 1, 1e12});
+  s.add({"ga.population_size", T::Int, std::int64_t{500}, "Population size", 2, 1e7});
+  s.add({"ga.crossover_rate", T::Double, 0.6, "Fraction of the mating pool crossed, in adjacent pairs (two-point)", 0, 1});
+  s.add({"ga.mutation_rate", T::Double, 0.0002, "Per-bit flip probability", 0, 1});
+  s.add({"ga.generation_gap", T::Double, 1.0, "Fraction of the population replaced each generation", 0, 1});
+  s.add({"ga.scaling_window", T::Int, std::int64_t{-1}, "-1: sigma scaling against the current generation (the only window evodyn implements)", -1, -1});
+  s.add({"ga.sigma_scaling", T::Double, 2.0, "Baseline = mean + factor * std; worse than the baseline gets no offspring", 0, inf});
+  s.add({"ga.structures_saved", T::Int, std::int64_t{49}, "Best distinct genomes ever seen, kept and written out", 0, 1e6});
+  s.add({"ga.max_gens_without_eval", T::Int, std::int64_t{2}, "Stop after this many generations that evaluated nothing new (0: never)", 0, 1e9});
+  s.add({"ga.options", T::String, std::string("cela"), "GAucsd letters: c convergence statistics and stopping rules, e elitism, l log, a evaluate all"});
+  s.add({"ga.maximum_bias", T::Double, 0.99, "Stop when the mean majority-allele fraction reaches this (needs option c)", 0.5, 1});
+  s.add({"ga.max_convergence", T::Int, std::int64_t{0}, "Stop when this many bits have converged (0: off)", 0, 1e9});
+  s.add({"ga.convergence_threshold", T::Double, 0.9, "A bit has converged when this fraction holds its majority allele", 0.5, 1});
+  s.add({"ga.dpe", T::Bool, true, "Dynamic Parameter Encoding on or off"});
+  s.add({"ga.dpe_time_constant", T::Double, 25.0, "Smoothing time constant of the DPE bit counts, in generations", 1, inf});
+  s.add({"ga.mode", T::String, std::string("standard"), "Search mode of the paper's section 4",
+         -inf, inf, {"standard", "random", "selection", "crossover", "mutation"}});
+
+  s.add({"encoding.bits_per_parameter", T::Int, std::int64_t{4}, "Bits per parameter, Gray-coded", 2, 30});
+  s.add({"encoding.time_constant_range", T::DoubleList, std::vector<double>{0.5, 5.0}, "Range of time constants [lo, hi]", 1e-6, inf});
+  s.add({"encoding.threshold_range", T::DoubleList, std::vector<double>{-4.0, 4.0}, "Range of thresholds [lo, hi]"});
+  s.add({"encoding.weight_range", T::DoubleList, std::vector<double>{-16.0, 16.0}, "Range of connection weights [lo, hi]"});
+  s.add({"encoding.input_weight_range", T::DoubleList, std::vector<double>{-16.0, 16.0}, "Range of sensor input weights [lo, hi]"});
+
+  s.add({"run.seed", T::Int, std::int64_t{1}, "Run seed: with the config it fixes every random draw", 0, 9.2e18});
+  s.add({"run.threads", T::Int, std::int64_t{0}, "Evaluation threads (0: one per core); results do not depend on it", 0, 1024});
+  s.add({"run.rescore_draws", T::Int, std::int64_t{100}, "Fresh noisy draws used to re-score the final best genome", 0, 1e7});
+  return s;
+}
+
+}  // namespace evodyn

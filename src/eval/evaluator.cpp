@@ -1,0 +1,135 @@
+#include "evodyn/evaluator.hpp"
+
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+namespace evodyn {
+
+double evaluate_guarded(Task& task, std::span<const double> params, std::uint64_t seed, bool& diverged) {
+  Rng rng(seed);
+  try {
+    diverged = false;
+    return task.evaluate(params, rng);
+  } catch (const SimulationDiverged&) {
+    diverged = true;
+    return task.worst_fitness();
+  }
+}
+
+namespace {
+
+class SerialEvaluator final : public Evaluator {
+ public:
+  explicit SerialEvaluator(TaskFactory factory) : task_(factory()) {}
+  BatchResult evaluate(std::span<const std::vector<double>> params,
+                       std::span<const std::uint64_t> seeds) override {
+    BatchResult result;
+    result.fitness.resize(params.size());
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      bool diverged = false;
+      result.fitness[i] = evaluate_guarded(*task_, params[i], seeds[i], diverged);
+      result.diverged += diverged;
+    }
+    return result;
+  }
+  int workers() const override { return 1; }
+
+ private:
+  std::unique_ptr<Task> task_;
+};
+
+// Persistent workers, each owning a task instance; genomes are handed out through
+// an atomic counter, and each writes only its own slot of the result.
+class ThreadedEvaluator final : public Evaluator {
+ public:
+  ThreadedEvaluator(const TaskFactory& factory, int threads) {
+    tasks_.reserve(threads);
+    for (int t = 0; t < threads; ++t) tasks_.push_back(factory());
+    for (int t = 0; t < threads; ++t) threads_.emplace_back([this, t] { worker(t); });
+  }
+  ~ThreadedEvaluator() override {
+    {
+      std::lock_guard lock(mutex_);
+      stopping_ = true;
+    }
+    wake_.notify_all();
+    for (auto& thread : threads_) thread.join();
+  }
+
+  BatchResult evaluate(std::span<const std::vector<double>> params,
+                       std::span<const std::uint64_t> seeds) override {
+    BatchResult result;
+    result.fitness.resize(params.size());
+    diverged_flags_.assign(params.size(), 0);
+    {
+      std::lock_guard lock(mutex_);
+      params_ = params;
+      seeds_ = seeds;
+      out_ = result.fitness.data();
+      next_.store(0);
+      busy_ = static_cast<int>(threads_.size());
+      failure_ = nullptr;
+      ++batch_;
+    }
+    wake_.notify_all();
+    std::unique_lock lock(mutex_);
+    done_.wait(lock, [this] { return busy_ == 0; });
+    if (failure_) std::rethrow_exception(failure_);
+    for (auto flag : diverged_flags_) result.diverged += flag;
+    return result;
+  }
+  int workers() const override { return static_cast<int>(threads_.size()); }
+
+ private:
+  void worker(int t) {
+    std::uint64_t seen = 0;
+    for (;;) {
+      {
+        std::unique_lock lock(mutex_);
+        wake_.wait(lock, [&] { return stopping_ || batch_ != seen; });
+        if (stopping_) return;
+        seen = batch_;
+      }
+      try {
+        for (std::size_t i; (i = next_.fetch_add(1)) < params_.size();) {
+          bool diverged = false;
+          out_[i] = evaluate_guarded(*tasks_[t], params_[i], seeds_[i], diverged);
+          diverged_flags_[i] = diverged;
+        }
+      } catch (...) {
+        std::lock_guard lock(mutex_);
+        if (!failure_) failure_ = std::current_exception();
+        next_.store(params_.size());
+      }
+      std::lock_guard lock(mutex_);
+      if (--busy_ == 0) done_.notify_one();
+    }
+  }
+
+  std::vector<std::unique_ptr<Task>> tasks_;
+  std::vector<std::thread> threads_;
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  bool stopping_ = false;
+  std::uint64_t batch_ = 0;
+  int busy_ = 0;
+  std::exception_ptr failure_;
+  std::span<const std::vector<double>> params_;
+  std::span<const std::uint64_t> seeds_;
+  double* out_ = nullptr;
+  std::vector<std::uint8_t> diverged_flags_;
+  std::atomic<std::size_t> next_{0};
+};
+
+}  // namespace
+
+std::unique_ptr<Evaluator> make_evaluator(TaskFactory factory, int threads) {
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (threads == 1) return std::make_unique<SerialEvaluator>(std::move(factory));
+  return std::make_unique<ThreadedEvaluator>(factory, threads);
+}
+
+}  // namespace evodyn

@@ -1,0 +1,84 @@
+#include "evodyn/genome_file.hpp"
+
+#include "evodyn/atomic_file.hpp"
+#include "evodyn/error.hpp"
+#include "evodyn/task.hpp"
+
+namespace evodyn {
+
+std::string bits_to_string(const Bits& bits) {
+  std::string s;
+  s.reserve(bits.size());
+  for (auto b : bits) s.push_back(b ? '1' : '0');
+  return s;
+}
+
+nlohmann::json genome_to_json(const GenomeRecord& r) {
+  nlohmann::json j;
+  j["fitness"] = r.fitness;
+  if (r.rescored_mean) {
+    j["rescored"] = {{"mean", *r.rescored_mean}, {"std", r.rescored_std.value_or(0.0)},
+                     {"draws", r.rescore_draws}};
+  }
+  j["generation"] = r.generation;
+  j["bits"] = bits_to_string(r.bits);
+  j["parameters"] = r.parameters;
+  j["parameter_names"] = r.names;
+  nlohmann::json intervals = nlohmann::json::array();
+  for (const auto& i : r.intervals) intervals.push_back({i.lo, i.hi});
+  j["intervals"] = intervals;
+  j["config"] = r.config.to_json();
+  return j;
+}
+
+GenomeRecord genome_from_json(const nlohmann::json& j, const std::string& source) {
+  auto fail = [&](const std::string& why) -> GenomeRecord { throw Error(source + ": " + why); };
+  if (!j.is_object()) return fail("not a genome file (expected a JSON object)");
+  if (!j.contains("config")) return fail("missing 'config'");
+  if (!j.contains("parameters") || !j["parameters"].is_array()) return fail("missing 'parameters' list");
+  GenomeRecord r{Config::from_json(j["config"], source)};
+  try {
+    r.parameters = j["parameters"].get<std::vector<double>>();
+    if (j.contains("fitness")) r.fitness = j["fitness"].get<double>();
+    if (j.contains("generation")) r.generation = j["generation"].get<std::int64_t>();
+    if (j.contains("parameter_names")) r.names = j["parameter_names"].get<std::vector<std::string>>();
+    if (j.contains("bits")) {
+      for (char c : j["bits"].get<std::string>()) {
+        if (c != '0' && c != '1') return fail("'bits' may hold only 0 and 1");
+        r.bits.push_back(c == '1');
+      }
+    }
+    if (j.contains("intervals"))
+      for (const auto& pair : j["intervals"]) r.intervals.push_back({pair.at(0).get<double>(), pair.at(1).get<double>()});
+    if (j.contains("rescored")) {
+      r.rescored_mean = j["rescored"].at("mean").get<double>();
+      r.rescored_std = j["rescored"].at("std").get<double>();
+      r.rescore_draws = j["rescored"].at("draws").get<std::int64_t>();
+    }
+  } catch (const nlohmann::json::exception& e) {
+    return fail(std::string("malformed field: ") + e.what());
+  }
+  const auto task = make_task(r.config);
+  const std::size_t expected = task->parameters().size();
+  if (r.parameters.size() != expected)
+    return fail("genome has " + std::to_string(r.parameters.size()) + " parameters, task '" +
+                r.config.task_name() + "' needs " + std::to_string(expected));
+  const std::size_t expected_bits = expected * static_cast<std::size_t>(r.config.get_int("encoding.bits_per_parameter"));
+  if (!r.bits.empty() && r.bits.size() != expected_bits)
+    return fail("genome has " + std::to_string(r.bits.size()) + " bits, the architecture needs " +
+                std::to_string(expected_bits));
+  return r;
+}
+
+GenomeRecord read_genome_file(const std::filesystem::path& path) {
+  const std::string text = read_file(path);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw Error(path.string() + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
+  }
+  return genome_from_json(j, path.string());
+}
+
+}  // namespace evodyn

@@ -1,0 +1,89 @@
+#include "evodyn/mujoco_model.hpp"
+
+#include <atomic>
+#include <cstring>
+#include <mutex>
+
+#include "evodyn/error.hpp"
+
+namespace evodyn {
+namespace {
+
+std::atomic<std::size_t> warnings{0};
+
+void throw_on_error(const char* message) { throw Error(std::string("MuJoCo: ") + message); }
+void count_warning(const char*) { warnings.fetch_add(1, std::memory_order_relaxed); }
+
+}  // namespace
+
+void install_mujoco_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_error = throw_on_error;
+    mju_user_warning = count_warning;
+  });
+}
+
+std::size_t mujoco_warning_count() { return warnings.load(); }
+
+std::filesystem::path resolve_model_path(const std::string& path) {
+  std::filesystem::path given(path);
+  if (std::filesystem::exists(given)) return given;
+  std::filesystem::path shipped = std::filesystem::path(EVODYN_SOURCE_DIR) / "mjcf" / given.filename();
+  if (!given.has_parent_path() && std::filesystem::exists(shipped)) return shipped;
+  throw Error(path + ": model file not found");
+}
+
+ModelPtr load_model(const std::string& path) {
+  install_mujoco_handlers();
+  const std::filesystem::path resolved = resolve_model_path(path);
+  char error[1000] = "";
+  mjModel* m = nullptr;
+  try {
+    m = mj_loadXML(resolved.c_str(), nullptr, error, sizeof error);
+  } catch (const Error& e) {
+    throw Error(path + ": " + e.what());
+  }
+  if (!m) throw Error(path + ": " + error);
+  return ModelPtr(m);
+}
+
+ModelPtr load_model_from_string(const std::string& xml, const std::string& name) {
+  install_mujoco_handlers();
+  auto vfs = std::make_unique<mjVFS>();  // ~2 MB: never on the stack
+  mj_defaultVFS(vfs.get());
+  const std::string file = "model.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), file.c_str(), static_cast<int>(xml.size())) != 0)
+    throw Error(name + ": cannot stage the model in MuJoCo's virtual file system");
+  const int index = mj_findFileVFS(vfs.get(), file.c_str());
+  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+  char error[1000] = "";
+  mjModel* m = nullptr;
+  try {
+    m = mj_loadXML(file.c_str(), vfs.get(), error, sizeof error);
+  } catch (const Error& e) {
+    mj_deleteVFS(vfs.get());
+    throw Error(name + ": " + e.what());
+  }
+  mj_deleteVFS(vfs.get());
+  if (!m) throw Error(name + ": " + error);
+  return ModelPtr(m);
+}
+
+ModelPtr copy_model(const mjModel* model) {
+  install_mujoco_handlers();
+  return ModelPtr(mj_copyModel(nullptr, model));
+}
+
+DataPtr make_data(const mjModel* model) {
+  install_mujoco_handlers();
+  return DataPtr(mj_makeData(model));
+}
+
+double custom_numeric(const mjModel* model, const char* name, double fallback) {
+  const int id = mj_name2id(model, mjOBJ_NUMERIC, name);
+  if (id < 0) return fallback;
+  return model->numeric_data[model->numeric_adr[id]];
+}
+
+}  // namespace evodyn
