@@ -50,8 +50,20 @@ int main(int argc, char** argv) {
   CLI::App app{"evodyn: evolve continuous-time recurrent neural network controllers for MuJoCo bodies"};
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, CommandRun>> runs;
+  // A name "parent child" nests: "analyze gait" is `evodyn analyze gait`.
   for (auto& command : commands()) {
-    CLI::App* sub = app.add_subcommand(command.name, command.summary);
+    CLI::App* parent = &app;
+    std::string name = command.name;
+    if (const auto space = name.find(' '); space != std::string::npos) {
+      const std::string group = name.substr(0, space);
+      name = name.substr(space + 1);
+      parent = app.get_subcommand_no_throw(group);
+      if (!parent) {
+        parent = app.add_subcommand(group, "Analyses of evolved controllers");
+        parent->require_subcommand(1);
+      }
+    }
+    CLI::App* sub = parent->add_subcommand(name, command.summary);
     runs.emplace_back(sub, command.setup(*sub));
   }
   try {
