@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "evodyn/error.hpp"
 #include "evodyn/replay.hpp"
 
 namespace evodyn::cli {
@@ -17,7 +18,7 @@ std::vector<double> parse_numbers(const std::string& text) {
       values.push_back(std::stod(item, &used));
       if (used != item.size()) throw std::invalid_argument(item);
     } catch (const std::exception&) {
-      throw Error("--start " + text + ": expected comma-separated numbers");
+      throw evodyn::Error("--start " + text + ": expected comma-separated numbers");
     }
   }
   return values;

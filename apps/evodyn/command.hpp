@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "evodyn/config.hpp"
+#include "evodyn/error.hpp"
 
 namespace evodyn::cli {
 

@@ -57,7 +57,9 @@ int main(int argc, char** argv) {
     if (const auto space = name.find(' '); space != std::string::npos) {
       const std::string group = name.substr(0, space);
       name = name.substr(space + 1);
-      parent = app.get_subcommand_no_throw(group);
+      parent = nullptr;
+      for (CLI::App* existing : app.get_subcommands([](CLI::App*) { return true; }))
+        if (existing->get_name() == group) parent = existing;
       if (!parent) {
         parent = app.add_subcommand(group, "Analyses of evolved controllers");
         parent->require_subcommand(1);
