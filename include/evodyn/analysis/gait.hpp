@@ -1,0 +1,75 @@
+#pragma once
+// What a walk looked like, step by step, and the gait it amounts to: the walker
+// task records a GaitTrace; the analysis turns it into speed, stepping frequency,
+// duty factor, phases relative to L1 and a tripod verdict, and draws the gait
+// diagram (Fig. 13: one row per leg, black bars for swing).
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace evodyn {
+
+struct GaitTrace {
+  double dt = 0.1;                               // time between samples
+  std::vector<std::string> legs;                 // labels in body order: L1, L2, L3, R1, R2, R3 ...
+  std::vector<double> time;                      // one entry per sample
+  std::vector<double> body_x;                    // forward position of the body
+  std::vector<double> body_velocity;             // forward velocity
+  std::vector<std::vector<std::uint8_t>> foot_down;  // [sample][leg]: 1 = stance
+  std::vector<std::vector<double>> leg_angle;        // [sample][leg], radians, positive = forward
+  // [sample]: 1 = statically stable (centre of mass over the support polygon).
+  // Optional: left empty, the analysis reports no stability figures.
+  std::vector<std::uint8_t> stable;
+};
+
+struct GaitOptions {
+  // Time skipped at the start of the trace, so the transient from random leg
+  // angles and neuron states does not blur the steady gait.
+  double transient = 0.0;
+  // Largest circular distance, in cycles, between a leg's phase and its tripod
+  // target (0 for L1, R2, L3; 0.5 for R1, L2, R3), and largest cycle-to-cycle
+  // spread (circular standard deviation) of that phase.
+  double tripod_tolerance = 0.1;
+};
+
+struct LegGait {
+  std::string label;
+  int swing_onsets = 0;          // stance -> swing transitions in the analysed window
+  double step_frequency = 0.0;   // cycles per time unit; 0 with fewer than two onsets
+  double duty_factor = 0.0;      // fraction of the cycle in stance
+  // Swing-onset phase relative to the first leg (L1), in [0, 1): null when the
+  // first leg or this leg has no complete cycle to measure against.
+  std::optional<double> phase;
+  std::optional<double> phase_spread;  // circular standard deviation of the phase, in cycles
+};
+
+struct GaitSummary {
+  double start_time = 0.0, end_time = 0.0;  // the analysed window
+  double speed = 0.0;                       // mean forward velocity
+  double step_frequency = 0.0;              // mean over legs
+  double duty_factor = 0.0;                 // mean over legs
+  std::vector<LegGait> legs;
+  // Only defined for six legs labelled L1..L3, R1..R3; null otherwise.
+  std::optional<bool> tripod;
+  double tripod_tolerance = 0.1;
+  std::optional<double> stable_fraction;  // fraction of samples statically stable
+  std::optional<int> falls;               // stable -> unstable transitions
+};
+
+// Throws Error when the trace's columns disagree in length or it has fewer than
+// two samples after the transient.
+GaitSummary analyze_gait(const GaitTrace& trace, const GaitOptions& options = {});
+
+// The summary as JSON: speed, step_frequency, duty_factor (mean), phases (leg ->
+// phase or null), tripod (bool or null), tripod_tolerance, and per-leg details.
+nlohmann::json gait_to_json(const GaitSummary& summary);
+
+// Fig. 13: one row per leg in trace order (first on top), a black bar for every
+// swing, white for stance, time on x. Written atomically as PNG.
+void save_gait_diagram(const GaitTrace& trace, const std::filesystem::path& png, const std::string& title);
+
+}  // namespace evodyn
