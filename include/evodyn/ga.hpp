@@ -92,8 +92,9 @@ class GeneticAlgorithm {
   bool finished() const;
   std::string stop_reason() const;
 
-  // DPE bookkeeping and zooms, then selection, crossover, mutation and elitism:
-  // the next generation. Returns the zooms it made.
+  // Selection, crossover, mutation and elitism make the next generation; then DPE
+  // counts its bits and zooms (as GAucsd does on its new population). Returns the
+  // zooms it made, stamped with the new generation's number.
   std::vector<DpeZoom> advance();
 
   const SavedStructure& best_ever() const;
@@ -116,7 +117,22 @@ class GeneticAlgorithm {
   std::vector<std::uint8_t> evaluated_;
   std::vector<double> dpe_top_one_, dpe_top_zero_, dpe_second_zero_;  // smoothed counts per parameter
   std::vector<SavedStructure> saved_;
+  std::vector<SavedStructure> best_;  // saved_ with room for one, kept even when structures_saved = 0
+  std::int64_t dpe_zoom_count_ = 0;
   GenerationStats stats_;
+
+  double effective_crossover_rate() const;
+  double effective_mutation_rate() const;
+  void breed_next_generation();
+  void apply_elitism();
+  std::vector<DpeZoom> dynamic_parameter_encoding();
+
+  // Scratch reused every generation so that breeding allocates nothing.
+  std::vector<Bits> next_;
+  std::vector<double> next_errors_, expected_;
+  std::vector<std::uint8_t> next_evaluated_, mutated_;
+  std::vector<std::size_t> pool_, survivors_;
+  std::vector<std::uint32_t> ones_;
 };
 
 }  // namespace evodyn
