@@ -1,0 +1,123 @@
+#pragma once
+// Chemotaxis (section 3): a circular agent with chemical sensors and two motors must find
+// and stay at a food patch in a square arena. ChemotaxisAgent is the simulation of one
+// agent (MJCF world + CTRNN, stepped without allocating); ChemotaxisTask scores a genome
+// as the mean squared distance to the patch centre after a fixed time from predetermined
+// starts, with randomized neuron states.
+//
+// One control step: mj_step1 (positions of the current state), read the sensor sites,
+// feed the intensities to the sensory neurons, Euler-step the CTRNN, write the motor
+// outputs to ctrl, mj_step2 (integrate), clamp the centre inside the arena. Sensing and
+// integration therefore see the same state; mj_step1 + mj_step2 is exactly mj_step.
+#include <span>
+#include <vector>
+
+#include "evodyn/config.hpp"
+#include "evodyn/ctrnn.hpp"
+#include "evodyn/mujoco_model.hpp"
+#include "evodyn/task.hpp"
+#include "evodyn/tasks/chemotaxis_field.hpp"
+#include "evodyn/tasks/chemotaxis_network.hpp"
+
+namespace evodyn {
+
+// Where a trial begins: position in px, heading in radians (0 = +x, counterclockwise).
+struct ChemotaxisStart {
+  double x = 0.0, y = 0.0, heading = 0.0;
+};
+
+// The world's geometry, read from the MJCF.
+struct ChemotaxisArena {
+  double half_width = 0.0;
+  double body_radius = 0.0;
+  double patch_x = 0.0, patch_y = 0.0, patch_radius = 0.0;
+  // The agent's centre stays within +-limit on both axes.
+  double limit() const { return half_width - body_radius; }
+  double farthest_corner_distance() const;
+};
+
+class ChemotaxisAgent {
+ public:
+  // Reads task.model, task.architecture and the sensor keys of `config`.
+  explicit ChemotaxisAgent(const Config& config);
+
+  const ChemotaxisArena& arena() const { return arena_; }
+  const ChemicalField& field() const { return field_; }
+  ChemotaxisArchitecture architecture() const { return architecture_; }
+  const ChemotaxisLayout& layout() const { return *layout_; }
+  const SensorModel& sensor_model() const { return sensor_; }
+  double dt() const { return model_->opt.timestep; }
+  int steps_for(double duration) const;
+
+  void set_parameters(std::span<const double> params);
+  // Places the agent (clamped into the arena), zeroes its velocity and sets the neuron states.
+  void reset(const ChemotaxisStart& start, std::span<const double> neuron_states);
+  void step();
+  // Throws SimulationDiverged if MuJoCo flagged bad accelerations/velocities/positions
+  // or the state is no longer finite (MuJoCo silently resets a diverged simulation).
+  void check_finite() const;
+
+  double x() const { return data_->qpos[0]; }
+  double y() const { return data_->qpos[1]; }
+  double heading() const { return data_->qpos[2]; }
+  double turn_rate() const { return data_->qvel[2]; }
+  double distance_to_patch() const;
+  // Intensity read by sensor k at the last step.
+  double sensor_intensity(int k) const { return intensity_[k]; }
+  const Ctrnn& network() const { return network_; }
+  const mjModel* model() const { return model_.get(); }
+  const mjData* data() const { return data_.get(); }
+
+ private:
+  ModelPtr model_;
+  DataPtr data_;
+  ChemotaxisArena arena_;
+  ChemicalField field_;
+  SensorModel sensor_;
+  ChemotaxisArchitecture architecture_;
+  const ChemotaxisLayout* layout_;
+  std::vector<int> sensor_site_ids_;
+  std::vector<double> intensity_;
+  Ctrnn network_;
+};
+
+class ChemotaxisTask final : public Task {
+ public:
+  explicit ChemotaxisTask(const Config& config);
+
+  const std::vector<ParamSpec>& parameters() const override { return parameters_; }
+  double evaluate(std::span<const double> params, Rng& rng) override;
+  double worst_fitness() const override;
+  void play(std::span<const double> params, Rng& rng, int trial, StepObserver& observer) override;
+
+  // One trial from `start` for `steps` steps, neuron states drawn from rng; returns the
+  // final distance to the patch centre. The observer (if any) sees every step.
+  double run_trial(const ChemotaxisStart& start, Rng& rng, int steps, StepObserver* observer);
+  // Draws this task's neuron states (uniform in task.neuron_state_range) into `states`.
+  void draw_states(Rng& rng, std::span<double> states) const;
+  // A start uniform over the arena with a uniform heading.
+  ChemotaxisStart random_start(Rng& rng) const;
+
+  const std::vector<ChemotaxisStart>& starts() const { return starts_; }
+  int steps() const { return steps_; }
+  ChemotaxisAgent& agent() { return agent_; }
+  const ChemotaxisAgent& agent() const { return agent_; }
+
+ private:
+  ChemotaxisAgent agent_;
+  std::vector<ParamSpec> parameters_;
+  std::vector<ChemotaxisStart> starts_;
+  double state_lo_, state_hi_;
+  int steps_;
+  std::vector<double> states_;
+};
+
+// Declares the task.* keys of the chemotaxis task kind.
+void declare_chemotaxis_keys(Schema& schema);
+// The trial starts of a config: task.starts if given (x, y, heading in degrees, flattened),
+// else task.start_count points on the arena's diagonals (evenly spaced in angle from 45
+// degrees) at task.start_distance of the half-width on each axis, heading toward the patch
+// centre turned by task.start_heading_offset degrees (alternating sign).
+std::vector<ChemotaxisStart> chemotaxis_starts(const Config& config, const ChemotaxisArena& arena);
+
+}  // namespace evodyn

@@ -1,0 +1,135 @@
+#include <cmath>
+#include <numbers>
+
+#include "evodyn/tasks/chemotaxis.hpp"
+
+namespace evodyn {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+}  // namespace
+
+void declare_chemotaxis_keys(Schema& s) {
+  using T = ValueType;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  s.add({"task.model", T::String, std::string("chemotaxis.xml"),
+         "MJCF world (arena, patch, body, sensor and motor sites); a bare name is looked up in mjcf/"});
+  s.add({"task.architecture", T::String, std::string("bilateral6"),
+         "bilateral6: 2 sensory, 2 motor, 2 inter, bilaterally symmetric (24 parameters); single5 / single6: "
+         "one midline sensor, 2 motor, 2 or 3 inter, fully free (35 / 48 parameters)",
+         -inf, inf, {"bilateral6", "single5", "single6"}});
+  s.add({"task.duration", T::Double, 100.0, "Time units each trial runs before the distance is taken", 0.1, 1e6});
+  s.add({"task.starts", T::DoubleList, std::vector<double>{},
+         "Explicit trial starts [[x, y, heading_degrees], ...] in px; empty: the diagonal starts below"});
+  s.add({"task.start_count", T::Int, std::int64_t{4}, "Number of generated starts (evenly spaced in angle from 45 degrees)", 1, 1000});
+  s.add({"task.start_distance", T::Double, 0.8,
+         "Generated starts sit at this fraction of the arena half-width (on each axis at the diagonals)", 0, 1.5});
+  s.add({"task.start_heading_offset", T::Double, 20.0,
+         "Degrees between a generated start's heading and the direction of the patch (sign alternates)", -180, 180});
+  s.add({"task.neuron_state_range", T::DoubleList, std::vector<double>{-1.0, 1.0},
+         "Initial neuron states are drawn uniformly from [lo, hi] each trial"});
+  s.add({"task.sensor_transform", T::String, std::string("log"),
+         "Sensory neuron input: log = gain * (1 + log10(I) / decades), linear = gain * I", -inf, inf, {"log", "linear"}});
+  s.add({"task.sensor_gain", T::Double, 10.0, "Gain of the sensor transform", 0, 1e6});
+  s.add({"task.field_decades", T::Double, 5.0,
+         "Orders of magnitude the chemical intensity falls from the patch centre to the farthest corner", 0.1, 12});
+  s.add({"task.success_radius", T::Double, 20.0,
+         "Analyses: a trial succeeds when it ends within this distance (px) of the patch centre", 0, inf});
+}
+
+std::vector<ChemotaxisStart> chemotaxis_starts(const Config& config, const ChemotaxisArena& arena) {
+  std::vector<ChemotaxisStart> starts;
+  const auto& explicit_starts = config.get_list("task.starts");
+  if (!explicit_starts.empty()) {
+    if (explicit_starts.size() % 3 != 0)
+      throw Error(config.source() + ": task.starts: must be a list of [x, y, heading_degrees] triples");
+    for (std::size_t i = 0; i < explicit_starts.size(); i += 3)
+      starts.push_back({explicit_starts[i], explicit_starts[i + 1], explicit_starts[i + 2] * kDegree});
+    return starts;
+  }
+  const auto count = config.get_int("task.start_count");
+  const double reach = config.get_double("task.start_distance") * arena.half_width * std::numbers::sqrt2;
+  const double offset = config.get_double("task.start_heading_offset") * kDegree;
+  for (std::int64_t k = 0; k < count; ++k) {
+    const double angle = std::numbers::pi / 4 + 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(count);
+    ChemotaxisStart start{reach * std::cos(angle), reach * std::sin(angle), 0.0};
+    const double toward_patch = std::atan2(arena.patch_y - start.y, arena.patch_x - start.x);
+    start.heading = toward_patch + (k % 2 == 0 ? offset : -offset);
+    starts.push_back(start);
+  }
+  return starts;
+}
+
+ChemotaxisTask::ChemotaxisTask(const Config& config)
+    : agent_(config),
+      parameters_(chemotaxis_parameters(agent_.architecture())),
+      starts_(chemotaxis_starts(config, agent_.arena())),
+      steps_(agent_.steps_for(config.get_double("task.duration"))),
+      states_(agent_.layout().neurons) {
+  const auto& range = config.get_list("task.neuron_state_range");
+  if (range.size() != 2 || range[0] > range[1])
+    throw Error(config.source() + ": task.neuron_state_range: must be [lo, hi] with lo <= hi");
+  state_lo_ = range[0];
+  state_hi_ = range[1];
+}
+
+void ChemotaxisTask::draw_states(Rng& rng, std::span<double> states) const {
+  for (double& s : states) s = rng.uniform(state_lo_, state_hi_);
+}
+
+ChemotaxisStart ChemotaxisTask::random_start(Rng& rng) const {
+  const double limit = agent_.arena().limit();
+  ChemotaxisStart start;
+  start.x = rng.uniform(-limit, limit);
+  start.y = rng.uniform(-limit, limit);
+  start.heading = rng.uniform(-std::numbers::pi, std::numbers::pi);
+  return start;
+}
+
+double ChemotaxisTask::run_trial(const ChemotaxisStart& start, Rng& rng, int steps, StepObserver* observer) {
+  draw_states(rng, states_);
+  agent_.reset(start, states_);
+  const double dt = agent_.dt();
+  for (int s = 1; s <= steps; ++s) {
+    agent_.step();
+    if (observer) observer->on_step(agent_.model(), agent_.data(), s * dt);
+  }
+  agent_.check_finite();
+  return agent_.distance_to_patch();
+}
+
+double ChemotaxisTask::evaluate(std::span<const double> params, Rng& rng) {
+  agent_.set_parameters(params);
+  double sum = 0.0;
+  for (const auto& start : starts_) {
+    const double d = run_trial(start, rng, steps_, nullptr);
+    sum += d * d;
+  }
+  return sum / static_cast<double>(starts_.size());
+}
+
+double ChemotaxisTask::worst_fitness() const {
+  const ChemotaxisArena& a = agent_.arena();
+  const double dx = a.limit() + std::abs(a.patch_x), dy = a.limit() + std::abs(a.patch_y);
+  return dx * dx + dy * dy;
+}
+
+void ChemotaxisTask::play(std::span<const double> params, Rng& rng, int trial, StepObserver& observer) {
+  if (trial < 0 || trial >= static_cast<int>(starts_.size()))
+    throw Error("chemotaxis: trial " + std::to_string(trial) + " does not exist (the task has " +
+                std::to_string(starts_.size()) + " starts)");
+  agent_.set_parameters(params);
+  // The same draws as evaluate() makes for this trial: skip the earlier trials' states.
+  for (int t = 0; t < trial; ++t) draw_states(rng, states_);
+  run_trial(starts_[trial], rng, steps_, &observer);
+}
+
+namespace {
+
+TaskRegistrar registrar{TaskKind{
+    "chemotaxis", "Find and stay at a food patch by its chemical signal (section 3)", declare_chemotaxis_keys,
+    [](const Config& config) -> std::unique_ptr<Task> { return std::make_unique<ChemotaxisTask>(config); }}};
+
+}  // namespace
+}  // namespace evodyn
