@@ -1,0 +1,32 @@
+#pragma once
+// Varied insect bodies from a template MJCF (mjcf/insect.xml by default): another
+// number of legs per side, longer legs, moved hips, other masses or hip ranges.
+// Every element that belongs to one leg (its names end in _LABEL: the leg body
+// subtree, the motor, the angle sensor, the foot pin, contact excludes...) is
+// regenerated for each new leg from the template's L1 (left) or R1 (right)
+// element, renamed consistently, so the walker task finds the new legs by name.
+#include <optional>
+#include <string>
+
+namespace evodyn {
+
+// Unset fields keep the template's value.
+struct InsectVariation {
+  std::optional<int> legs_per_side;     // 1..5; hips spaced evenly over the template's hip span
+  std::optional<double> leg_length;     // hip to foot
+  std::optional<double> hip_spacing;    // fore-aft distance between adjacent segments
+  std::optional<double> hip_width;      // lateral distance between the left and right hips
+  std::optional<double> torso_mass;
+  std::optional<double> foot_mass;
+  std::optional<double> hip_range;      // hip angle limit: range [-r, r], radians
+};
+
+// Checks the variation's values; Error names the option at fault.
+void check_variation(const InsectVariation& variation);
+
+// The varied MJCF text. `source` names the template in errors (e.g. a template
+// without leg_L1, or malformed XML).
+std::string generate_insect(const std::string& template_xml, const std::string& source,
+                            const InsectVariation& variation);
+
+}  // namespace evodyn
