@@ -1,0 +1,157 @@
+#include "evodyn/render/render_episode.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "evodyn/error.hpp"
+#include "evodyn/render/png_file.hpp"
+#include "evodyn/render/video_writer.hpp"
+
+namespace evodyn {
+namespace {
+
+class TimeSpan : public StepObserver {
+ public:
+  void on_step(const mjModel*, const mjData*, double time) override {
+    if (!seen_) first_ = time;
+    seen_ = true;
+    last_ = time;
+  }
+  bool seen() const { return seen_; }
+  double length() const { return last_ - first_; }
+
+ private:
+  bool seen_ = false;
+  double first_ = 0.0, last_ = 0.0;
+};
+
+// Film frames to keep for the strip: `count` indices spread evenly over [0, frames).
+std::vector<int> filmstrip_indices(int frames, int count) {
+  std::vector<int> indices;
+  if (count <= 0 || frames <= 0) return indices;
+  if (count == 1 || frames == 1) return {0};
+  for (int i = 0; i < count; ++i)
+    indices.push_back(static_cast<int>(std::lround(static_cast<double>(i) * (frames - 1) / (count - 1))));
+  return indices;
+}
+
+class FrameRecorder : public StepObserver {
+ public:
+  FrameRecorder(const RenderSettings& render, const CameraSettings& camera, const FilmSettings& film, int frames,
+                const std::filesystem::path& out)
+      : render_(render), camera_settings_(camera), film_(film), frames_(frames), out_(out),
+        strip_indices_(filmstrip_indices(frames, film.filmstrip_frames)) {
+    if (film.video) {
+      if (const auto ffmpeg = find_ffmpeg())
+        video_ = std::make_unique<VideoWriter>(*ffmpeg, out / "video.mp4", render.width, render.height, film.fps);
+      else
+        summary_.video_skipped = "ffmpeg is not on PATH";
+    } else {
+      summary_.video_skipped = "disabled (--no-video)";
+    }
+    if (film.frames_every > 0) std::filesystem::create_directories(out / "frames");
+  }
+
+  void on_step(const mjModel* model, const mjData* data, double time) override {
+    if (!renderer_) {
+      renderer_ = std::make_unique<OffscreenRenderer>(model, render_);
+      camera_.emplace(model, camera_settings_);
+      start_ = time;
+    }
+    bool drawn = false;
+    const double interval = film_.speed / film_.fps;
+    // The tolerance absorbs rounding in the task's accumulated time.
+    while (next_ < frames_ && next_ * interval <= (time - start_) + 1e-6 * interval) {
+      if (!drawn) {
+        draw(model, data, time - start_);
+        drawn = true;
+      }
+      emit(next_++);
+    }
+  }
+
+  FilmSummary finish() {
+    if (video_) {
+      video_->finish();
+      summary_.video = out_ / "video.mp4";
+      summary_.video_encoder = video_->encoder();
+      video_.reset();
+    }
+    if (!strip_.empty()) {
+      summary_.filmstrip = out_ / "filmstrip.png";
+      write_png(*summary_.filmstrip, side_by_side(strip_, 4, 255));
+    }
+    summary_.frames = next_;
+    summary_.filmed_time = next_ > 0 ? (next_ - 1) * film_.speed / film_.fps : 0.0;
+    return summary_;
+  }
+
+ private:
+  void draw(const mjModel* model, const mjData* data, double elapsed) {
+    label_.clear();
+    if (film_.time_label) {
+      char text[32];
+      std::snprintf(text, sizeof text, "t = %.1f", elapsed);
+      label_ = text;
+    }
+    renderer_->render(model, data, *camera_, label_, frame_);
+  }
+
+  void emit(int index) {
+    if (film_.frames_every > 0 && index % film_.frames_every == 0) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05d.png", index);
+      write_png(out_ / "frames" / name, frame_);
+      ++summary_.png_frames;
+    }
+    if (video_) video_->write(frame_);
+    // Repeated indices (fewer frames than strip slots) repeat the frame in the strip.
+    for (int wanted : strip_indices_)
+      if (wanted == index) strip_.push_back(shrink(frame_, 2));
+  }
+
+  RenderSettings render_;
+  CameraSettings camera_settings_;
+  FilmSettings film_;
+  int frames_;
+  std::filesystem::path out_;
+  std::vector<int> strip_indices_;
+  std::unique_ptr<OffscreenRenderer> renderer_;
+  std::unique_ptr<VideoWriter> video_;
+  std::optional<SceneCamera> camera_;
+  double start_ = 0.0;
+  int next_ = 0;
+  RgbImage frame_;
+  std::string label_;
+  std::vector<RgbImage> strip_;
+  FilmSummary summary_;
+};
+
+}  // namespace
+
+FilmSummary render_episode(Task& task, std::span<const double> params, std::uint64_t seed, int trial,
+                           const RenderSettings& render, const CameraSettings& camera, const FilmSettings& film,
+                           const std::filesystem::path& out) {
+  if (!(film.fps > 0.0 && film.fps <= 240.0)) throw Error("render: --fps must be in (0, 240]");
+  if (!(film.speed > 0.0)) throw Error("render: --speed must be positive");
+  if (film.duration < 0.0) throw Error("render: --duration must be >= 0");
+  if (film.frames_every < 0) throw Error("render: --frames-every must be >= 0");
+
+  TimeSpan span;
+  Rng probe(seed);
+  task.play(params, probe, trial, span);
+  if (!span.seen()) throw Error("render: the task played no steps");
+  const double length = film.duration > 0.0 ? std::min(film.duration, span.length()) : span.length();
+  const double interval = film.speed / film.fps;
+  const int frames = static_cast<int>(std::floor(length / interval + 1e-6)) + 1;
+
+  std::filesystem::create_directories(out);
+  FrameRecorder recorder(render, camera, film, frames, out);
+  Rng rng(seed);
+  task.play(params, rng, trial, recorder);
+  return recorder.finish();
+}
+
+}  // namespace evodyn
