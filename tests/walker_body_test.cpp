@@ -1,0 +1,159 @@
+// The insect body: pins, static stability, one-legged support, dt convergence and
+// the naming convention's errors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <regex>
+
+#include "evodyn/error.hpp"
+#include "evodyn/mujoco_model.hpp"
+#include "evodyn/tasks/walker_body.hpp"
+
+namespace evodyn {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+bool in_tripod_a(const std::string& label) { return label == "L1" || label == "R2" || label == "L3"; }
+
+// A scripted tripod gait: each tripod stands for half a period plus an overlap in
+// which all six feet are down, pushing back; the swinging tripod is steered to a
+// forward angle. Commands depend only on time and leg angles, so halving the
+// step changes nothing but the integration error.
+struct TripodRun {
+  double distance = 0.0;
+  bool always_stable = true;
+  double worst_pin_drift = 0.0;  // largest distance of a down foot from where it touched down
+};
+
+TripodRun scripted_tripod(double dt, double duration) {
+  ModelPtr model = load_model("insect.xml");
+  InsectBody body(model.get(), "insect.xml", dt);
+  TripodRun run;
+  const int legs = body.leg_count();
+  std::vector<double> angles(legs);
+  for (int i = 0; i < legs; ++i) angles[i] = in_tripod_a(body.layout().legs[i].label) ? 0.3 : -0.3;
+  body.reset(angles);
+  const double period = 8.0, overlap = 1.0, swing_target = 0.35;
+  std::vector<std::array<double, 3>> touchdown(legs);
+  const long steps = std::lround(duration / dt);
+  for (long k = 0; k < steps; ++k) {
+    const double phase = std::fmod(body.time() + 1e-9, period);
+    for (int i = 0; i < legs; ++i) {
+      const bool a = in_tripod_a(body.layout().legs[i].label);
+      const double t = a ? phase : std::fmod(phase + period / 2, period);
+      const bool down = t < period / 2 + overlap;
+      const double* site = body.data()->site_xpos + 3 * body.layout().legs[i].foot_site;
+      if (down && !body.foot_down(i)) std::copy_n(site, 3, touchdown[i].begin());
+      if (down && body.foot_down(i))
+        run.worst_pin_drift = std::max(run.worst_pin_drift, std::hypot(site[0] - touchdown[i][0], site[1] - touchdown[i][1],
+                                                                       site[2] - touchdown[i][2]));
+      body.set_foot(i, down);
+      body.set_command(i, down ? -0.6 : std::clamp(2.0 * (swing_target - body.leg_angle(i)), -1.0, 1.0));
+    }
+    if (!body.stable()) run.always_stable = false;
+    body.step();
+  }
+  run.distance = body.body_x();
+  return run;
+}
+
+TEST(WalkerBody, ScriptedTripodWalksForwardTheSameAtHalfTheStep) {
+  const TripodRun coarse = scripted_tripod(0.1, 200.0);
+  const TripodRun fine = scripted_tripod(0.05, 200.0);
+  EXPECT_TRUE(coarse.always_stable);
+  EXPECT_GT(coarse.distance, 100.0);
+  EXPECT_NEAR(coarse.distance, fine.distance, 0.01 * std::abs(fine.distance));
+}
+
+TEST(WalkerBody, PinnedFootStaysPutWhileTheBodyMoves) {
+  const TripodRun run = scripted_tripod(0.1, 100.0);
+  EXPECT_GT(run.distance, 50.0);
+  EXPECT_LT(run.worst_pin_drift, 0.01);
+}
+
+// Feet down on a triangle that leaves the centre of mass outside: pushing moves nothing.
+TEST(WalkerBody, UnsupportedBodyDoesNotMove) {
+  ModelPtr model = load_model("insect.xml");
+  InsectBody body(model.get(), "insect.xml");
+  std::vector<double> back(body.leg_count(), -kPi / 6);  // every leg fully back: tripod far behind the centre
+  body.reset(back);
+  for (int i = 0; i < body.leg_count(); ++i) {
+    const bool tripod = in_tripod_a(body.layout().legs[i].label);
+    body.set_foot(i, tripod);
+    body.set_command(i, tripod ? 1.0 : 0.0);  // pushing back into range would drive the body backward
+  }
+  ASSERT_FALSE(body.stable());
+  for (int k = 0; k < 100; ++k) body.step();
+  EXPECT_EQ(body.body_x(), 0.0);
+  EXPECT_EQ(body.body_velocity(), 0.0);
+
+  // The same legs straight out support it, and the same push moves it.
+  std::vector<double> straight(body.leg_count(), 0.0);
+  body.reset(straight);
+  for (int i = 0; i < body.leg_count(); ++i) {
+    body.set_foot(i, in_tripod_a(body.layout().legs[i].label));
+    body.set_command(i, in_tripod_a(body.layout().legs[i].label) ? -1.0 : 0.0);
+  }
+  ASSERT_TRUE(body.stable());
+  for (int k = 0; k < 20; ++k) body.step();
+  EXPECT_GT(body.body_x(), 1.0);
+}
+
+TEST(WalkerBody, OneLegMovesTheBodyOnlyWhileItsFootIsDown) {
+  ModelPtr model = load_model("leg.xml");
+  InsectBody body(model.get(), "leg.xml");
+  ASSERT_EQ(body.leg_count(), 1);
+  std::vector<double> forward{kPi / 6};
+  body.reset(forward);
+  body.set_command(0, -1.0);
+  for (int k = 0; k < 30; ++k) body.step();
+  EXPECT_EQ(body.body_x(), 0.0) << "a foot in the air swings the leg, not the body";
+  EXPECT_LT(body.leg_angle(0), 0.0);
+
+  body.reset(forward);
+  body.set_foot(0, true);
+  body.set_command(0, -1.0);
+  double last = body.body_x();
+  for (int k = 0; k < 30; ++k) {
+    body.step();
+    EXPECT_GT(body.body_x(), last);
+    last = body.body_x();
+  }
+  body.set_foot(0, false);
+  for (int k = 0; k < 5; ++k) body.step();
+  EXPECT_EQ(body.body_x(), last) << "lifting the only foot is a fall: the body stops";
+}
+
+std::string insect_xml() {
+  std::ifstream in(std::string(EVODYN_SOURCE_DIR) + "/mjcf/insect.xml");
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(WalkerBody, MissingPinIsNamed) {
+  const std::string edited = std::regex_replace(insect_xml(), std::regex("<connect name=\"pin_R2\"[^>]*>"), "");
+  ModelPtr model = load_model_from_string(edited, "edited.xml");
+  try {
+    InsectLayout::from_model(model.get(), "edited.xml");
+    FAIL() << "a model without pin_R2 was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("pin_R2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("edited.xml"), std::string::npos) << e.what();
+  }
+}
+
+TEST(WalkerBody, LayoutFollowsTheNames) {
+  ModelPtr model = load_model("insect.xml");
+  const InsectLayout layout = InsectLayout::from_model(model.get(), "insect.xml");
+  EXPECT_EQ(layout.labels(), (std::vector<std::string>{"L1", "L2", "L3", "R1", "R2", "R3"}));
+  // Crossbody L1-R1, L2-R2, L3-R3; intersegmental L1-L2, L2-L3, R1-R2, R2-R3.
+  EXPECT_EQ(layout.crossbody, (std::vector<std::pair<int, int>>{{0, 3}, {1, 4}, {2, 5}}));
+  EXPECT_EQ(layout.intersegmental, (std::vector<std::pair<int, int>>{{0, 1}, {1, 2}, {3, 4}, {4, 5}}));
+  EXPECT_NEAR(layout.legs[0].angle_max, kPi / 6, 1e-9);
+}
+
+}  // namespace
+}  // namespace evodyn
