@@ -1,0 +1,105 @@
+// evodyn evolve: run the GA on an experiment into a run folder, or resume one.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "command.hpp"
+#include "evodyn/number_format.hpp"
+#include "evodyn/run.hpp"
+
+namespace evodyn::cli {
+namespace {
+
+std::string duration_text(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "?";
+  const auto s = static_cast<long long>(seconds + 0.5);
+  char text[32];
+  if (s >= 3600) std::snprintf(text, sizeof text, "%lldh%02lldm", s / 3600, s / 60 % 60);
+  else if (s >= 60) std::snprintf(text, sizeof text, "%lldm%02llds", s / 60, s % 60);
+  else std::snprintf(text, sizeof text, "%llds", s);
+  return text;
+}
+
+// One line per generation on stderr, rewritten in place when stderr is a terminal.
+std::function<void(const RunProgress&)> progress_line() {
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  return [terminal](const RunProgress& p) {
+    const auto remaining = static_cast<double>(std::max<std::int64_t>(0, p.total_trials - p.stats.trials));
+    const double eta = p.session_trials > 0 ? remaining * p.session_seconds / static_cast<double>(p.session_trials) : NAN;
+    std::fprintf(stderr, "%sgen %lld  trials %lld/%lld  best %.6g  mean %.6g  best ever %.6g  ETA %s%s",
+                 terminal ? "\r\033[K" : "", static_cast<long long>(p.stats.generation),
+                 static_cast<long long>(p.stats.trials), static_cast<long long>(p.total_trials), p.stats.best,
+                 p.stats.mean, p.stats.best_ever, duration_text(eta).c_str(), terminal ? "" : "\n");
+    std::fflush(stderr);
+  };
+}
+
+void print_summary(const RunSummary& s) {
+  if (!s.finished) {
+    std::cout << "paused after generation " << s.generations - 1 << " (" << s.trials
+              << " trials); continue with: evodyn evolve --resume " << s.dir.string() << "\n";
+    return;
+  }
+  std::cout << (s.was_already_finished ? "already finished: " : "finished: ") << s.stop_reason << "; "
+            << s.trials << " trials, " << s.generations << " generations, " << duration_text(s.seconds)
+            << "; best " << format_shortest(s.selected_fitness) << " (selected, one draw)";
+  if (s.rescored_mean)
+    std::cout << ", re-scored " << format_shortest(*s.rescored_mean) << " +- " << format_shortest(*s.rescored_std)
+              << " over " << s.rescore_draws << " draws";
+  std::cout << "; results in " << s.dir.string() << "\n";
+}
+
+CommandRegistrar registrar{"evolve", "Evolve controllers for an experiment into a run folder, or resume one", [](CLI::App& app) {
+  struct Options {
+    ExperimentOptions experiment;
+    std::string model, out, resume;
+    std::int64_t pause_after = 0;
+    bool quiet = false;
+  };
+  auto o = std::make_shared<Options>();
+  o->experiment.add_to(app, false);
+  app.add_option("--model", o->model, "Swap the body: another MJCF file (sets task.model)");
+  app.add_option("--out", o->out, "Run folder (default: runs/<config name>-seed<N>)");
+  app.add_option("--resume", o->resume, "Continue the run in this folder from its checkpoint");
+  app.add_option("--pause-after", o->pause_after, "Stop resumably after this many generations")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--quiet", o->quiet, "No progress line");
+  return CommandRun([o] {
+    RunOptions options;
+    if (o->experiment.threads) options.threads = static_cast<int>(*o->experiment.threads);
+    options.pause_after_generations = o->pause_after;
+    if (!o->quiet) options.progress = progress_line();
+    options.warn = [](const std::string& message) { std::fprintf(stderr, "\nevodyn: warning: %s\n", message.c_str()); };
+    const auto finish_line = [o] { if (!o->quiet && ::isatty(STDERR_FILENO)) std::fputc('\n', stderr); };
+
+    if (!o->resume.empty()) {
+      if (!o->experiment.config_path.empty() || !o->experiment.assignments.empty() || o->experiment.seed ||
+          !o->model.empty() || !o->out.empty())
+        throw Error("--resume continues a run as it was configured: only --threads, --pause-after and --quiet may go with it");
+      const RunSummary summary = resume_run(o->resume, options);
+      finish_line();
+      print_summary(summary);
+      return 0;
+    }
+    if (o->experiment.config_path.empty()) throw Error("evolve: give --config FILE or --resume DIR");
+    Config config = o->experiment.load();
+    if (!o->model.empty()) {
+      if (!config.schema().find("task.model"))
+        throw Error("--model: task '" + config.task_name() + "' has no body model (no task.model key)");
+      config.set("task.model", o->model);
+    }
+    std::filesystem::path out = o->out;
+    if (out.empty())
+      out = std::filesystem::path("runs") / (std::filesystem::path(o->experiment.config_path).stem().string() +
+                                             "-seed" + std::to_string(config.get_int("run.seed")));
+    const RunSummary summary = start_run(config, out, options);
+    finish_line();
+    print_summary(summary);
+    return 0;
+  });
+}};
+
+}  // namespace
+}  // namespace evodyn::cli

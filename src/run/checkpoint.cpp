@@ -1,0 +1,50 @@
+#include "evodyn/checkpoint.hpp"
+
+#include "evodyn/atomic_file.hpp"
+#include "evodyn/error.hpp"
+
+namespace evodyn {
+namespace {
+
+constexpr const char* kFormat = "evodyn-checkpoint";
+constexpr int kVersion = 1;
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
+  const nlohmann::json j = {{"format", kFormat}, {"version", kVersion}, {"finished", c.finished},
+                            {"seconds", c.seconds}, {"config", c.config}, {"history", to_json(c.history)},
+                            {"zooms", to_json(c.zooms)}, {"ga", c.ga_state}, {"result", c.result}};
+  write_file_atomically(path, j.dump());
+}
+
+Checkpoint read_checkpoint(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) throw Error(path.string() + ": no checkpoint (is this a run folder?)");
+  const std::string text = read_file(path);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw Error(path.string() + ": corrupt checkpoint: not valid JSON (byte " + std::to_string(e.byte) + ")");
+  }
+  if (!j.is_object() || j.value("format", "") != kFormat)
+    throw Error(path.string() + ": not an evodyn checkpoint");
+  if (j.value("version", 0) != kVersion)
+    throw Error(path.string() + ": checkpoint version " + j.value("version", nlohmann::json()).dump() +
+                " is not the supported version " + std::to_string(kVersion));
+  Checkpoint c;
+  try {
+    c.finished = j.at("finished").get<bool>();
+    c.seconds = j.at("seconds").get<double>();
+    c.config = j.at("config");
+    c.history = log_rows_from_json(j.at("history"));
+    c.zooms = zooms_from_json(j.at("zooms"));
+    c.ga_state = j.at("ga");
+    c.result = j.at("result");
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(path.string() + ": corrupt checkpoint: " + e.what());
+  }
+  return c;
+}
+
+}  // namespace evodyn

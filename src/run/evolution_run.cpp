@@ -1,0 +1,222 @@
+#include <chrono>
+
+#include "evodyn/atomic_file.hpp"
+#include "evodyn/checkpoint.hpp"
+#include "evodyn/config_toml.hpp"
+#include "evodyn/error.hpp"
+#include "evodyn/evaluator.hpp"
+#include "evodyn/genome_file.hpp"
+#include "evodyn/run.hpp"
+#include "evodyn/task.hpp"
+#include "run_outputs.hpp"
+
+namespace evodyn {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// The GA draws from its own stream, apart from every evaluation's stream_seed(run.seed, g, i).
+constexpr std::uint64_t kGaSalt = 0x4741'5543'5344'3134ULL;
+
+class EvolutionRun {
+ public:
+  EvolutionRun(const Config& config, fs::path dir, const RunOptions& options)
+      : config_(config),
+        dir_(std::move(dir)),
+        options_(options),
+        task_(make_task(config_)),
+        ga_(GaSettings::from_config(config_), make_encoding(config_, *task_),
+            mix64(static_cast<std::uint64_t>(config_.get_int("run.seed")) ^ kGaSalt)),
+        threads_(options.threads.value_or(static_cast<int>(config_.get_int("run.threads")))),
+        evaluator_(make_evaluator([config = config_] { return make_task(config); }, threads_)),
+        session_start_(Clock::now()) {}
+
+  void restore(const Checkpoint& checkpoint, const fs::path& source) {
+    try {
+      ga_.restore_state(checkpoint.ga_state);
+    } catch (const Error& e) {
+      throw Error(source.string() + ": corrupt checkpoint: " + e.what());
+    } catch (const std::exception& e) {
+      throw Error(source.string() + ": corrupt checkpoint: GA state: " + e.what());
+    }
+    history_ = checkpoint.history;
+    zooms_ = checkpoint.zooms;
+    earlier_seconds_ = checkpoint.seconds;
+  }
+
+  void write_initial_files() {
+    write_file_atomically(dir_ / "config.toml", config_to_toml(config_));
+    write_file_atomically(dir_ / "log.csv", log_csv(history_));
+    write_file_atomically(dir_ / "dpe.log", dpe_log(zooms_));
+    save_checkpoint(false, nullptr);
+  }
+
+  RunSummary run() {
+    for (std::int64_t session_generations = 1;; ++session_generations) {
+      evaluate_generation();
+      history_.push_back({ga_.stats(), elapsed()});
+      if (options_.progress)
+        options_.progress({ga_.stats(), ga_.settings().total_trials, session_trials_, session_seconds()});
+      write_file_atomically(dir_ / "log.csv", log_csv(history_));
+      // Each write is synced to disk; best.json only changes with a new best.
+      if (history_.size() == 1 || ga_.stats().best_ever != history_[history_.size() - 2].stats.best_ever)
+        write_genome(dir_ / "best.json", best_record());
+      if (ga_.finished()) return finish();
+
+      const std::vector<DpeZoom> zooms = ga_.advance();
+      if (!zooms.empty()) {
+        zooms_.insert(zooms_.end(), zooms.begin(), zooms.end());
+        write_file_atomically(dir_ / "dpe.log", dpe_log(zooms_));
+      }
+      save_checkpoint(false, nullptr);
+      if (options_.pause_after_generations > 0 && session_generations >= options_.pause_after_generations) {
+        write_structures(dir_ / "structures.json", ga_, genome_config());
+        return summary(false);
+      }
+    }
+  }
+
+ private:
+  void evaluate_generation() {
+    const std::vector<std::size_t> indices = ga_.needs_evaluation();
+    const auto run_seed = static_cast<std::uint64_t>(config_.get_int("run.seed"));
+    const auto generation = static_cast<std::uint64_t>(ga_.generation());
+    params_.resize(indices.size());
+    seeds_.resize(indices.size());
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+      params_[k].resize(ga_.encoding().param_count());
+      ga_.encoding().decode_into(ga_.population()[indices[k]], params_[k]);
+      seeds_[k] = stream_seed(run_seed, generation, indices[k]);
+    }
+    const BatchResult result = evaluator_->evaluate(params_, seeds_);
+    ga_.record(indices, result.fitness, static_cast<std::int64_t>(result.diverged));
+    session_trials_ += static_cast<std::int64_t>(indices.size());
+  }
+
+  RunSummary finish() {
+    RunSummary s = summary(true);
+    GenomeRecord best = best_record();
+    const auto draws = config_.get_int("run.rescore_draws");
+    nlohmann::json rescored = nullptr;
+    if (draws > 0) {
+      const auto seed = static_cast<std::uint64_t>(config_.get_int("run.seed")) ^ kRescoreSalt;
+      const Rescore r = rescore(*evaluator_, best.parameters, seed, draws);
+      best.rescored_mean = s.rescored_mean = r.mean;
+      best.rescored_std = s.rescored_std = r.std;
+      best.rescore_draws = s.rescore_draws = draws;
+      rescored = {{"mean", r.mean}, {"std", r.std}, {"draws", draws}, {"diverged", r.diverged}};
+    }
+    write_genome(dir_ / "best.json", best);
+    write_structures(dir_ / "structures.json", ga_, genome_config());
+    std::string figure = "fitness.png";
+    try {
+      save_fitness_figure(dir_ / "fitness.png", history_, config_.task_name());
+    } catch (const Error& e) {
+      figure = std::string("not drawn: ") + e.what();
+      if (options_.warn) options_.warn(figure);
+    }
+    s.seconds = elapsed();
+    const nlohmann::json result = {{"stop_reason", s.stop_reason}, {"generations", s.generations},
+                                   {"trials", s.trials}, {"seconds", s.seconds}, {"threads", evaluator_->workers()},
+                                   {"best", {{"selected_fitness", s.selected_fitness},
+                                             {"generation", best.generation}, {"rescored", rescored}}},
+                                   {"figure", figure}};
+    save_checkpoint(true, result);
+    write_file_atomically(dir_ / "result.json", result.dump(2) + "\n");
+    return s;
+  }
+
+  RunSummary summary(bool finished) const {
+    RunSummary s;
+    s.dir = dir_;
+    s.finished = finished;
+    s.stop_reason = finished ? ga_.stop_reason() : "paused";
+    s.generations = static_cast<std::int64_t>(history_.size());
+    s.trials = ga_.trials();
+    s.seconds = elapsed();
+    s.selected_fitness = ga_.best_ever().fitness;
+    return s;
+  }
+
+  // run.threads does not change any result, so genome files record it as 0 and
+  // are identical whatever the run used.
+  Config genome_config() const {
+    Config c = config_;
+    c.set("run.threads", std::int64_t{0});
+    return c;
+  }
+
+  GenomeRecord best_record() const { return genome_record(ga_.best_ever(), ga_.encoding(), genome_config()); }
+
+  void save_checkpoint(bool finished, const nlohmann::json& result) const {
+    Checkpoint c{config_.to_json(), ga_.save_state(), history_, zooms_, elapsed(), finished, result};
+    write_checkpoint(dir_ / "checkpoint.json", c);
+  }
+
+  double session_seconds() const { return std::chrono::duration<double>(Clock::now() - session_start_).count(); }
+  double elapsed() const { return earlier_seconds_ + session_seconds(); }
+
+  Config config_;
+  fs::path dir_;
+  RunOptions options_;
+  std::unique_ptr<Task> task_;
+  GeneticAlgorithm ga_;
+  int threads_;
+  std::unique_ptr<Evaluator> evaluator_;
+  std::vector<LogRow> history_;
+  std::vector<DpeZoom> zooms_;
+  double earlier_seconds_ = 0.0;
+  Clock::time_point session_start_;
+  std::int64_t session_trials_ = 0;
+  std::vector<std::vector<double>> params_;
+  std::vector<std::uint64_t> seeds_;
+};
+
+RunSummary summary_of_finished(const Checkpoint& c, const fs::path& dir, const fs::path& source) {
+  RunSummary s;
+  s.dir = dir;
+  s.finished = s.was_already_finished = true;
+  try {
+    const nlohmann::json& r = c.result;
+    s.stop_reason = r.at("stop_reason").get<std::string>();
+    s.generations = r.at("generations").get<std::int64_t>();
+    s.trials = r.at("trials").get<std::int64_t>();
+    s.seconds = r.at("seconds").get<double>();
+    s.selected_fitness = r.at("best").at("selected_fitness").get<double>();
+    if (const auto& rescored = r.at("best").at("rescored"); !rescored.is_null()) {
+      s.rescored_mean = rescored.at("mean").get<double>();
+      s.rescored_std = rescored.at("std").get<double>();
+      s.rescore_draws = rescored.at("draws").get<std::int64_t>();
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(source.string() + ": corrupt checkpoint: result: " + e.what());
+  }
+  return s;
+}
+
+}  // namespace
+
+RunSummary start_run(const Config& config, const fs::path& dir, const RunOptions& options) {
+  if (fs::exists(dir / "checkpoint.json"))
+    throw Error(dir.string() + ": already holds a run; continue it with --resume " + dir.string() +
+                " or choose another --out");
+  EvolutionRun run(config, dir, options);  // a bad task config fails here, before the folder exists
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) throw Error(dir.string() + ": cannot create the run folder: " + error.message());
+  run.write_initial_files();
+  return run.run();
+}
+
+RunSummary resume_run(const fs::path& dir, const RunOptions& options) {
+  const fs::path source = dir / "checkpoint.json";
+  const Checkpoint checkpoint = read_checkpoint(source);
+  if (checkpoint.finished) return summary_of_finished(checkpoint, dir, source);
+  const Config config = Config::from_json(checkpoint.config, source.string());
+  EvolutionRun run(config, dir, options);
+  run.restore(checkpoint, source);
+  return run.run();
+}
+
+}  // namespace evodyn

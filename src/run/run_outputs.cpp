@@ -1,0 +1,79 @@
+#include "run_outputs.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "evodyn/atomic_file.hpp"
+#include "evodyn/plot.hpp"
+
+namespace evodyn {
+
+GenomeRecord genome_record(const SavedStructure& structure, const Encoding& encoding, const Config& config) {
+  GenomeRecord r{config};
+  r.bits = structure.bits;
+  r.parameters = structure.parameters;
+  for (const auto& p : encoding.params()) r.names.push_back(p.name);
+  r.intervals = structure.intervals;
+  r.fitness = structure.fitness;
+  r.generation = structure.generation;
+  return r;
+}
+
+void write_genome(const std::filesystem::path& path, const GenomeRecord& record) {
+  write_file_atomically(path, genome_to_json(record).dump(2) + "\n");
+}
+
+void write_structures(const std::filesystem::path& path, const GeneticAlgorithm& ga, const Config& config) {
+  nlohmann::json all = nlohmann::json::array();
+  for (const SavedStructure& s : ga.saved_structures()) all.push_back(genome_to_json(genome_record(s, ga.encoding(), config)));
+  write_file_atomically(path, all.dump(2) + "\n");
+}
+
+void save_fitness_figure(const std::filesystem::path& path, const std::vector<LogRow>& history,
+                         const std::string& task_name) {
+  Figure f;
+  f.title = task_name + ": population mean and best error per generation";
+  f.xlabel = "generation";
+  f.ylabel = "error";
+  Series mean{"population mean"}, best{"best of generation"};
+  mean.color = "#1f77b4";
+  best.color = "#d62728";
+  bool positive = true;
+  for (const LogRow& row : history) {
+    mean.x.push_back(static_cast<double>(row.stats.generation));
+    mean.y.push_back(row.stats.mean);
+    best.x.push_back(static_cast<double>(row.stats.generation));
+    best.y.push_back(row.stats.best);
+    positive = positive && row.stats.mean > 0.0 && row.stats.best > 0.0;
+  }
+  f.log_y = positive;
+  f.series = {mean, best};
+  save_png(path, f);
+}
+
+Rescore rescore(Evaluator& evaluator, const std::vector<double>& params, std::uint64_t seed, std::int64_t draws) {
+  // Bounded batches keep memory flat for large draw counts; the sum runs in draw
+  // order, so the result does not depend on how the batches were split.
+  constexpr std::int64_t kBatch = 512;
+  std::vector<double> errors;
+  errors.reserve(static_cast<std::size_t>(draws));
+  Rescore r;
+  for (std::int64_t first = 0; first < draws; first += kBatch) {
+    const std::int64_t n = std::min(kBatch, draws - first);
+    const std::vector<std::vector<double>> batch(static_cast<std::size_t>(n), params);
+    std::vector<std::uint64_t> seeds(static_cast<std::size_t>(n));
+    for (std::int64_t k = 0; k < n; ++k) seeds[k] = stream_seed(seed, 0, static_cast<std::uint64_t>(first + k));
+    const BatchResult result = evaluator.evaluate(batch, seeds);
+    errors.insert(errors.end(), result.fitness.begin(), result.fitness.end());
+    r.diverged += static_cast<std::int64_t>(result.diverged);
+  }
+  double sum = 0.0;
+  for (double e : errors) sum += e;
+  r.mean = sum / static_cast<double>(draws);
+  double squares = 0.0;
+  for (double e : errors) squares += (e - r.mean) * (e - r.mean);
+  r.std = draws > 1 ? std::sqrt(squares / static_cast<double>(draws - 1)) : 0.0;
+  return r;
+}
+
+}  // namespace evodyn
