@@ -16,9 +16,12 @@ nlohmann::json describe(const Config& config) {
   j["parameters"] = encoding.param_count();
   j["bits"] = encoding.bit_count();
   const nlohmann::json all = config.to_json();
+  // "task" holds the task's name; the task's own keys go under "task_settings".
   for (const auto& [key, value] : all.items()) {
+    if (key == "task.name") continue;
     const auto dot = key.find('.');
-    j[key.substr(0, dot)][key.substr(dot + 1)] = value;
+    const std::string section = key.substr(0, dot);
+    j[section == "task" ? "task_settings" : section][key.substr(dot + 1)] = value;
   }
   nlohmann::json names = nlohmann::json::array();
   for (const auto& p : encoding.params()) names.push_back({{"name", p.name}, {"kind", to_string(p.kind)}});
@@ -66,9 +69,10 @@ CommandRegistrar registrar{"info", "Describe an experiment, the config keys, or 
     }
     std::cout << "task        " << j["task"].get<std::string>() << "\nparameters  " << j["parameters"]
               << "\nbits        " << j["bits"] << "\n";
-    for (const auto& section : {"ga", "encoding", "task", "run"})
-      for (const auto& [key, value] : j[section].items())
-        std::cout << section << "." << key << " = " << value.dump() << "\n";
+    for (const auto& [group, section] : {std::pair{"ga", "ga"}, {"encoding", "encoding"}, {"task_settings", "task"}, {"run", "run"}})
+      if (j.contains(group))
+        for (const auto& [key, value] : j[group].items())
+          std::cout << section << "." << key << " = " << value.dump() << "\n";
     return 0;
   });
 }};
