@@ -1,0 +1,96 @@
+// evodyn analyze gait: walk a saved walker (or leg) genome once and report its gait:
+// speed, stepping frequency, duty factor, phases relative to L1 and the tripod verdict.
+#include <cstdio>
+#include <iostream>
+
+#include "command.hpp"
+#include "evodyn/analysis/gait.hpp"
+#include "evodyn/genome_file.hpp"
+#include "evodyn/tasks/walker_task.hpp"
+
+namespace evodyn::cli {
+namespace {
+
+std::string fixed(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+void print_table(const GaitSummary& s) {
+  std::cout << "window          " << fixed(s.start_time, 1) << " .. " << fixed(s.end_time, 1) << "\n"
+            << "speed           " << fixed(s.speed, 4) << "\n"
+            << "step frequency  " << fixed(s.step_frequency, 4) << " per time unit\n"
+            << "duty factor     " << fixed(s.duty_factor, 3) << "\n"
+            << "tripod          " << (s.tripod ? (*s.tripod ? "yes" : "no") : "n/a (not six legs)")
+            << "  (tolerance " << s.tripod_tolerance << " cycle)\n";
+  if (s.stable_fraction)
+    std::cout << "stable          " << fixed(100.0 * *s.stable_fraction, 1) << "% of the time, " << *s.falls
+              << " falls\n";
+  std::cout << "\nleg  onsets  frequency  duty   phase  spread\n";
+  for (const auto& leg : s.legs) {
+    std::printf("%-4s %6d  %9.4f  %5.3f  %5s  %6s\n", leg.label.c_str(), leg.swing_onsets, leg.step_frequency,
+                leg.duty_factor, leg.phase ? fixed(*leg.phase, 3).c_str() : "-",
+                leg.phase_spread ? fixed(*leg.phase_spread, 3).c_str() : "-");
+  }
+  std::fflush(stdout);
+}
+
+CommandRegistrar registrar{"analyze gait", "Walk a walker genome once and report speed, stepping, phases and the tripod verdict", [](CLI::App& app) {
+  struct Options {
+    std::string genome, model, diagram;
+    std::vector<std::string> assignments;
+    double duration = 0.0;
+    std::optional<double> transient;
+    double tolerance = 0.1;
+    std::uint64_t seed = 1;
+    bool lesion = false, json = false;
+  };
+  auto o = std::make_shared<Options>();
+  app.add_option("--genome", o->genome, "Genome file of a walker or leg run (best.json or a saved structure)")->required();
+  app.add_option("--model", o->model, "Walk another body: an MJCF file (e.g. from `evodyn body`)");
+  app.add_option("--duration", o->duration, "Time units to walk (default: the genome's task.duration)");
+  app.add_option("--transient", o->transient, "Time units skipped before the gait is measured (default: a quarter of the walk)");
+  app.add_option("--tolerance", o->tolerance, "Tripod tolerance, in cycles");
+  app.add_option("--seed", o->seed, "Seed of the start (leg angles, neuron states)");
+  app.add_flag("--lesion", o->lesion, "Remove the leg-angle sensors");
+  app.add_option("--diagram", o->diagram, "Also draw the gait diagram (Fig. 13) into this PNG");
+  app.add_option("--set", o->assignments, "Override a config key of the genome's experiment: KEY=VALUE");
+  app.add_flag("--json", o->json, "Print as JSON");
+  return CommandRun([o] {
+    GenomeRecord genome = read_genome_file(o->genome);
+    const std::string& task = genome.config.task_name();
+    if (task != "walker" && task != "leg")
+      throw Error(o->genome + ": a '" + task + "' genome; gait analysis needs a walker or leg genome");
+    for (const auto& a : o->assignments) genome.config.set_from_string(a);
+    if (!o->model.empty()) genome.config.set("task.model", o->model);
+    const double duration = o->duration > 0.0 ? o->duration : genome.config.get_double("task.duration");
+
+    Rng rng(o->seed);
+    const WalkRecording walk = record_walk(genome.config, genome.parameters, rng, o->lesion, duration);
+    const GaitOptions options{.transient = o->transient.value_or(0.25 * duration), .tripod_tolerance = o->tolerance};
+    const GaitSummary summary = analyze_gait(walk.gait, options);
+    if (!o->diagram.empty())
+      save_gait_diagram(walk.gait, o->diagram, std::string(walk.sensors ? "with" : "without") + " sensors");
+
+    if (o->json) {
+      nlohmann::json j = gait_to_json(summary);
+      j["genome"] = o->genome;
+      j["model"] = genome.config.get_string("task.model");
+      j["seed"] = o->seed;
+      j["duration"] = duration;
+      j["transient"] = options.transient;
+      j["sensors"] = walk.sensors;
+      j["distance"] = walk.distance;
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::cout << "genome          " << o->genome << "\nsensors         " << (walk.sensors ? "on" : "off")
+                << "\ndistance        " << fixed(walk.distance, 3) << " in " << duration << " time units\n";
+      print_table(summary);
+    }
+    return 0;
+  });
+}};
+
+}  // namespace
+}  // namespace evodyn::cli

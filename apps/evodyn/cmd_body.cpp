@@ -1,0 +1,45 @@
+// evodyn body: write a varied insect MJCF (other leg count, lengths, hips, masses,
+// hip range) from the shipped insect or another template.
+#include <iostream>
+
+#include "command.hpp"
+#include "evodyn/atomic_file.hpp"
+#include "evodyn/body/insect_generator.hpp"
+#include "evodyn/mujoco_model.hpp"
+#include "evodyn/tasks/walker_body.hpp"
+
+namespace evodyn::cli {
+namespace {
+
+CommandRegistrar registrar{"body", "Write a varied insect MJCF: legs per side, leg length, hips, masses, hip range", [](CLI::App& app) {
+  struct Options {
+    std::string from = "insect.xml", out;
+    InsectVariation variation;
+  };
+  auto o = std::make_shared<Options>();
+  app.add_option("--from", o->from, "Template MJCF (default: the shipped mjcf/insect.xml)");
+  app.add_option("--out", o->out, "Output MJCF file")->required();
+  app.add_option("--legs", o->variation.legs_per_side, "Legs per side, 1..5 (hips spaced evenly over the template's hip span)");
+  app.add_option("--leg-length", o->variation.leg_length, "Hip-to-foot length");
+  app.add_option("--hip-spacing", o->variation.hip_spacing, "Fore-aft distance between adjacent segments");
+  app.add_option("--hip-width", o->variation.hip_width, "Lateral distance between the left and right hips");
+  app.add_option("--torso-mass", o->variation.torso_mass, "Mass of the torso");
+  app.add_option("--foot-mass", o->variation.foot_mass, "Mass of each foot");
+  app.add_option("--range", o->variation.hip_range, "Hip angle limit r: range [-r, r], radians");
+  return CommandRun([o] {
+    const std::string source = resolve_model_path(o->from).string();
+    const std::string xml = generate_insect(read_file(source), o->from, o->variation);
+    // Nothing is written that MuJoCo cannot load or the walker cannot read legs from.
+    const ModelPtr model = load_model_from_string(xml, o->out);
+    const InsectLayout layout = InsectLayout::from_model(model.get(), o->out);
+    write_file_atomically(o->out, xml);
+    std::cout << "wrote " << o->out << ": " << layout.legs.size() << " legs (";
+    const auto labels = layout.labels();
+    for (std::size_t i = 0; i < labels.size(); ++i) std::cout << (i ? " " : "") << labels[i];
+    std::cout << ")\n";
+    return 0;
+  });
+}};
+
+}  // namespace
+}  // namespace evodyn::cli

@@ -1,0 +1,173 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <unistd.h>
+
+#include "evodyn/atomic_file.hpp"
+#include "evodyn/body/insect_generator.hpp"
+#include "evodyn/mujoco_model.hpp"
+#include "evodyn/task.hpp"
+
+namespace evodyn {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kShipped = fs::path(EVODYN_SOURCE_DIR) / "mjcf" / "insect.xml";
+
+class BodyGenerator : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("evodyn_body_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    shipped_ = read_file(kShipped);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& name, const InsectVariation& variation) {
+    const fs::path path = dir_ / name;
+    write_file_atomically(path, generate_insect(shipped_, "insect.xml", variation));
+    return path;
+  }
+
+  static std::unique_ptr<Task> walker_on(const fs::path& model) {
+    Config config = Config::defaults("walker");
+    config.set("task.model", model.string());
+    return make_task(config);
+  }
+
+  // Fitness of a random genome (drawn from `seed`) with the evaluation's draws from the same seed.
+  static double fitness(Task& task, std::uint64_t seed) {
+    Rng rng(seed);
+    std::vector<double> params;
+    for (const auto& spec : task.parameters()) {
+      const Interval range = KindRanges{}.of(spec.kind);
+      params.push_back(rng.uniform(range.lo, range.hi));
+    }
+    return task.evaluate(params, rng);
+  }
+
+  static std::vector<double> body_pos(const mjModel* m, const std::string& body) {
+    const int id = mj_name2id(m, mjOBJ_BODY, body.c_str());
+    EXPECT_GE(id, 0) << body;
+    return {m->body_pos[3 * id], m->body_pos[3 * id + 1], m->body_pos[3 * id + 2]};
+  }
+
+  fs::path dir_;
+  std::string shipped_;
+};
+
+TEST_F(BodyGenerator, FourAndEightLeggedBodiesEvolveWithFiftyParameters) {
+  for (const int per_side : {2, 4}) {
+    const fs::path path = write("insect_" + std::to_string(per_side) + ".xml", {.legs_per_side = per_side});
+    const auto task = walker_on(path);
+    EXPECT_EQ(task->parameters().size(), 50u) << per_side;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const double f = fitness(*task, seed);
+      EXPECT_TRUE(std::isfinite(f)) << per_side << " legs per side, seed " << seed;
+      EXPECT_LE(f, task->worst_fitness());
+    }
+    const ModelPtr m = load_model(path.string());
+    EXPECT_EQ(m->nu, 2 * per_side);
+    EXPECT_EQ(m->nsensor, 2 * per_side);
+    EXPECT_EQ(m->neq, 2 * per_side);
+  }
+}
+
+TEST_F(BodyGenerator, HipsAreSpacedEvenlyOverTheTemplateSpan) {
+  const ModelPtr m = load_model(write("eight.xml", {.legs_per_side = 4}).string());
+  const double expected_x[] = {12.5, 12.5 - 25.0 / 3, -12.5 + 25.0 / 3, -12.5};
+  for (int segment = 1; segment <= 4; ++segment) {
+    const auto left = body_pos(m.get(), "leg_L" + std::to_string(segment));
+    const auto right = body_pos(m.get(), "leg_R" + std::to_string(segment));
+    EXPECT_NEAR(left[0], expected_x[segment - 1], 1e-12);
+    EXPECT_NEAR(right[0], expected_x[segment - 1], 1e-12);
+    EXPECT_DOUBLE_EQ(left[1], 5.0);
+    EXPECT_DOUBLE_EQ(right[1], -5.0);
+  }
+}
+
+TEST_F(BodyGenerator, LongerLegsReachFurtherAndStillEvaluate) {
+  const fs::path path = write("long.xml", {.leg_length = 20.0});
+  const ModelPtr m = load_model(path.string());
+  for (const char* foot : {"foot_L1", "foot_R3"}) {
+    const auto pos = body_pos(m.get(), foot);
+    EXPECT_NEAR(std::hypot(pos[0], pos[1], pos[2]), 20.0, 1e-12) << foot;
+  }
+  const auto task = walker_on(path);
+  EXPECT_EQ(task->parameters().size(), 50u);
+  const auto shipped = walker_on(kShipped);
+  int differing = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const double f = fitness(*task, seed);
+    EXPECT_TRUE(std::isfinite(f));
+    differing += f != fitness(*shipped, seed);
+  }
+  EXPECT_GT(differing, 0) << "the leg length had no effect on any walk";
+}
+
+TEST_F(BodyGenerator, ShippedValuesRegenerateTheShippedInsect) {
+  const InsectVariation same{.legs_per_side = 3, .leg_length = 15.0, .hip_spacing = 12.5, .hip_width = 10.0,
+                             .torso_mass = 1.0, .foot_mass = 0.044, .hip_range = 0.5235987756};
+  const auto regenerated = walker_on(write("same.xml", same));
+  const auto unvaried = walker_on(write("unvaried.xml", {}));
+  const auto shipped = walker_on(kShipped);
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const double expected = fitness(*shipped, seed);
+    EXPECT_EQ(fitness(*regenerated, seed), expected) << seed;
+    EXPECT_EQ(fitness(*unvaried, seed), expected) << seed;
+  }
+}
+
+TEST_F(BodyGenerator, MassesAndRangeReachTheModel) {
+  const ModelPtr m = load_model(
+      write("heavy.xml", {.hip_width = 14.0, .torso_mass = 2.5, .foot_mass = 0.1, .hip_range = 0.7}).string());
+  EXPECT_NEAR(m->body_mass[mj_name2id(m.get(), mjOBJ_BODY, "torso")], 2.5, 1e-12);
+  EXPECT_NEAR(m->body_mass[mj_name2id(m.get(), mjOBJ_BODY, "foot_R2")], 0.1, 1e-12);
+  const int hip = mj_name2id(m.get(), mjOBJ_JOINT, "hip_L3");
+  EXPECT_DOUBLE_EQ(m->jnt_range[2 * hip], -0.7);
+  EXPECT_DOUBLE_EQ(m->jnt_range[2 * hip + 1], 0.7);
+  EXPECT_DOUBLE_EQ(body_pos(m.get(), "leg_L2")[1], 7.0);
+  EXPECT_DOUBLE_EQ(body_pos(m.get(), "leg_R2")[1], -7.0);
+}
+
+TEST_F(BodyGenerator, EveryElementNamingALegIsCloned) {
+  // A contact exclude per leg must follow the leg count like the motors do.
+  std::string with_excludes = shipped_;
+  std::string excludes = "<contact>";
+  for (const char* label : {"L1", "L2", "L3", "R1", "R2", "R3"})
+    excludes += std::string("<exclude name=\"no_contact_") + label + "\" body1=\"torso\" body2=\"foot_" + label + "\"/>";
+  excludes += "</contact>";
+  with_excludes.replace(with_excludes.find("<actuator>"), 0, excludes);
+  const std::string xml = generate_insect(with_excludes, "excludes.xml", {.legs_per_side = 4});
+  const ModelPtr m = load_model_from_string(xml, "excludes.xml");
+  EXPECT_EQ(m->nexclude, 8);
+  EXPECT_GE(mj_name2id(m.get(), mjOBJ_EXCLUDE, "no_contact_R4"), 0);
+}
+
+TEST_F(BodyGenerator, BadTemplatesAndOptionsAreOneLineErrors) {
+  auto message_of = [&](const std::string& xml, const InsectVariation& v) -> std::string {
+    try {
+      generate_insect(xml, "broken.xml", v);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  std::string no_l1 = shipped_;
+  no_l1.replace(no_l1.find("\"leg_L1\""), 8, "\"leg_X1\"");
+  EXPECT_NE(message_of(no_l1, {}).find("leg_L1"), std::string::npos);
+  EXPECT_NE(message_of(shipped_, {.leg_length = -1.0}).find("--leg-length"), std::string::npos);
+  EXPECT_NE(message_of(shipped_, {.legs_per_side = 0}).find("--legs"), std::string::npos);
+  EXPECT_NE(message_of(shipped_, {.legs_per_side = 6}).find("--legs"), std::string::npos);
+  EXPECT_NE(message_of("<mujoco><worldbody>", {}).find("broken.xml: not valid XML"), std::string::npos);
+  std::string two_legs = shipped_;
+  two_legs.replace(two_legs.find("<actuator>"), 0, "<contact><exclude body1=\"foot_L1\" body2=\"foot_R1\"/></contact>");
+  EXPECT_NE(message_of(two_legs, {}).find("several legs"), std::string::npos);
+  for (const std::string& m : {message_of(no_l1, {}), message_of(two_legs, {})})
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace evodyn
