@@ -1,0 +1,214 @@
+// Dynamic Parameter Encoding: the decision, the interval and the re-mapping of
+// genomes, alone and inside the GA's generation cycle.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "evodyn/ga.hpp"
+#include "evodyn/ga/dpe.hpp"
+
+namespace evodyn {
+namespace {
+
+using ga::DpeCounts;
+
+TEST(DpeDecision, ZoomsWhereThePopulationHasLeft) {
+  const double few = 50.0;
+  EXPECT_EQ(ga::dpe_decision({250, 250, 250}, few), 0);
+  EXPECT_EQ(ga::dpe_decision({49, 451, 250}, few), 'L');
+  EXPECT_EQ(ga::dpe_decision({451, 49, 250}, few), 'U');
+  EXPECT_EQ(ga::dpe_decision({250, 250, 49}, few), 'M');
+  // The middle wins only when its outer quarters are emptier than the minority half.
+  EXPECT_EQ(ga::dpe_decision({30, 470, 40}, few), 'L');
+  EXPECT_EQ(ga::dpe_decision({30, 470, 20}, few), 'M');
+  EXPECT_EQ(ga::dpe_decision({470, 30, 20}, few), 'M');
+}
+
+TEST(DpeSmoothing, IsAnExponentialAverageWithTheTimeConstantInGenerations) {
+  DpeCounts smoothed{250, 250, 250};
+  ga::smooth_dpe_counts(smoothed, {0, 500, 100}, 25.0);
+  EXPECT_DOUBLE_EQ(smoothed.top_one, 250 * 0.96);
+  EXPECT_DOUBLE_EQ(smoothed.top_zero, 250 * 0.96 + 20);
+  EXPECT_DOUBLE_EQ(smoothed.second_zero, 250 * 0.96 + 4);
+}
+
+TEST(DpeCounting, CountsTopOnesTopZerosAndSecondZerosOfOneParameter) {
+  // Two 3-bit parameters; parameter 1 holds bits 3..5.
+  const std::vector<Bits> population{{0, 0, 0, 1, 0, 0}, {0, 0, 0, 1, 1, 0}, {1, 1, 1, 0, 0, 1}};
+  const DpeCounts c = ga::count_dpe_bits(population, 1, 3);
+  EXPECT_EQ(c.top_one, 2.0);
+  EXPECT_EQ(c.top_zero, 1.0);
+  EXPECT_EQ(c.second_zero, 2.0);
+}
+
+TEST(DpeZoomInterval, HalvesTheInterval) {
+  const Interval w{-16.0, 16.0};
+  EXPECT_EQ(ga::zoom_interval(w, 'L').lo, -16.0);
+  EXPECT_EQ(ga::zoom_interval(w, 'L').hi, 0.0);
+  EXPECT_EQ(ga::zoom_interval(w, 'U').lo, 0.0);
+  EXPECT_EQ(ga::zoom_interval(w, 'U').hi, 16.0);
+  EXPECT_EQ(ga::zoom_interval(w, 'M').lo, -8.0);
+  EXPECT_EQ(ga::zoom_interval(w, 'M').hi, 8.0);
+}
+
+// The zoom of parameter `param` with its random new low bit forced to `low`
+// (tries seeds until the generator draws it).
+Bits zoom_with_low_bit(const Bits& before, std::size_t param, int bits, char half, int low) {
+  const std::size_t last = (param + 1) * static_cast<std::size_t>(bits) - 1;
+  for (std::uint64_t seed = 1;; ++seed) {
+    Bits genome = before;
+    Rng rng(seed);
+    ga::zoom_genome(genome, param, bits, half, rng);
+    if (genome[last] == low) return genome;
+  }
+}
+
+// Parameter 1 of two 4-bit parameters, so the zoom must leave its neighbour alone.
+Bits zoomed(const Bits& before, char half, int low) { return zoom_with_low_bit(before, 1, 4, half, low); }
+
+TEST(DpeZoomGenome, RemapsTheGrayBitsOfHandBuiltGenomes) {
+  // Lower: Gray 0110 (level 4) -> 110r (levels 8, 9: 4 of 16 on the old scale, 8-9 of 16 on the half).
+  EXPECT_EQ(zoomed({1, 0, 1, 1, 0, 1, 1, 0}, 'L', 0), (Bits{1, 0, 1, 1, 1, 1, 0, 0}));
+  EXPECT_EQ(zoomed({1, 0, 1, 1, 0, 1, 1, 0}, 'L', 1), (Bits{1, 0, 1, 1, 1, 1, 0, 1}));
+  // Upper: Gray 1101 (level 9) -> drop 1, 101 -> invert the new top -> 001r (levels 2, 3).
+  EXPECT_EQ(zoomed({0, 1, 0, 0, 1, 1, 0, 1}, 'U', 1), (Bits{0, 1, 0, 0, 0, 0, 1, 1}));
+  // Middle: Gray 0110 (level 4) keeps its top bit, drops the second, inverts the third -> 000r (levels 0, 1).
+  EXPECT_EQ(zoomed({0, 0, 0, 0, 0, 1, 1, 0}, 'M', 1), (Bits{0, 0, 0, 0, 0, 0, 0, 1}));
+  // Middle: Gray 1110 (level 11) -> 1 [drop 1] inv(1)=0 0 r -> 100r (levels 7, 6).
+  EXPECT_EQ(zoomed({0, 0, 0, 0, 1, 1, 1, 0}, 'M', 0), (Bits{0, 0, 0, 0, 1, 0, 0, 0}));
+}
+
+TEST(DpeZoomGenome, GenomesInsideTheNewIntervalKeepTheirValueToWithinOneNewStep) {
+  for (int bits = 2; bits <= 8; ++bits) {
+    const std::uint32_t levels = 1u << bits;
+    for (char half : {'L', 'U', 'M'}) {
+      Encoding encoding({{"w", ParamKind::Weight}}, bits, KindRanges{});
+      const Interval after = ga::zoom_interval(encoding.intervals()[0], half);
+      Encoding zoomed_encoding = encoding;
+      zoomed_encoding.intervals()[0] = after;
+      const double new_step = (after.hi - after.lo) / (levels - 1);
+      const std::uint32_t first = half == 'L' ? 0 : half == 'U' ? levels / 2 : levels / 4;
+      Rng rng(bits);
+      std::size_t inside = 0;
+      for (std::uint32_t v = 0; v < levels; ++v) {
+        Bits genome(bits);
+        encoding.set_level(genome, 0, v);
+        const double before = encoding.value(genome, 0);
+        ga::zoom_genome(genome, 0, bits, half, rng);
+        if (v >= first && v < first + levels / 2) {
+          ++inside;
+          EXPECT_LE(std::abs(zoomed_encoding.value(genome, 0) - before), new_step * (1 + 1e-12))
+              << bits << " bits, half " << half << ", level " << v;
+        }
+      }
+      EXPECT_EQ(inside, levels / 2);
+    }
+  }
+}
+
+TEST(DpeZoomGenome, EveryNewLevelIsReachableFromTheOldHalf) {
+  // The old half has 2^(b-1) levels, each with two choices of the new low bit: together
+  // they must cover all 2^b levels of the zoomed interval exactly once.
+  const int bits = 5;
+  const std::uint32_t levels = 1u << bits;
+  Encoding encoding({{"w", ParamKind::Weight}}, bits, KindRanges{});
+  for (char half : {'L', 'U', 'M'}) {
+    const std::uint32_t first = half == 'L' ? 0 : half == 'U' ? levels / 2 : levels / 4;
+    std::vector<int> hits(levels, 0);
+    for (std::uint32_t v = first; v < first + levels / 2; ++v)
+      for (int low = 0; low < 2; ++low) {
+        Bits genome(bits);
+        encoding.set_level(genome, 0, v);
+        hits[encoding.level(zoom_with_low_bit(genome, 0, bits, half, low), 0)]++;
+      }
+    for (std::uint32_t v = 0; v < levels; ++v) EXPECT_EQ(hits[v], 1) << half << " level " << v;
+  }
+}
+
+// A population held fixed (selection only, equal errors: SUS picks everyone once)
+// whose parameter 0 sits in one region, with everything else random.
+struct FrozenPopulation {
+  GeneticAlgorithm ga;
+  explicit FrozenPopulation(std::uint32_t first_level, std::uint32_t level_count)
+      : ga(settings(), Encoding({{"a", ParamKind::Weight}, {"b", ParamKind::Weight}}, 4, KindRanges{}), 17) {
+    nlohmann::json state = ga.save_state();
+    Rng rng(99);
+    for (auto& genome : state["population"]) {
+      Bits bits(8);
+      ga.encoding().set_level(bits, 0, first_level + static_cast<std::uint32_t>(rng.below(level_count)));
+      ga.encoding().set_level(bits, 1, static_cast<std::uint32_t>(rng.below(16)));
+      std::string s;
+      for (auto b : bits) s += b ? '1' : '0';
+      genome = s;
+    }
+    ga.restore_state(state);
+  }
+  static GaSettings settings() {
+    GaSettings s;
+    s.population_size = 500;
+    s.mode = SearchMode::SelectionOnly;
+    s.elitism = false;
+    s.evaluate_all = false;
+    s.dpe_time_constant = 25.0;
+    s.convergence_threshold = 0.9;
+    return s;
+  }
+  // Runs generations with equal errors until the first zoom; returns it.
+  std::vector<DpeZoom> run_until_zoom(int max_generations) {
+    for (int g = 0; g < max_generations; ++g) {
+      const auto indices = ga.needs_evaluation();
+      const std::vector<double> errors(indices.size(), 1.0);
+      ga.record(indices, errors, 0);
+      auto zooms = ga.advance();
+      if (!zooms.empty()) return zooms;
+    }
+    return {};
+  }
+};
+
+struct ZoomCase {
+  std::uint32_t first_level, level_count;
+  char half;
+  double lo, hi;
+};
+
+class DpeInTheGa : public testing::TestWithParam<ZoomCase> {};
+
+TEST_P(DpeInTheGa, ZoomsAfterTheSmoothedCountFallsBelowFewAndRemapsEveryone) {
+  const ZoomCase c = GetParam();
+  FrozenPopulation frozen(c.first_level, c.level_count);
+  const auto zooms = frozen.run_until_zoom(100);
+  ASSERT_EQ(zooms.size(), 1u);
+  // Counts start at popsize / 2 = 250 and decay by 1 - 1/25 per generation when
+  // nobody holds the bit: 250 * 0.96^k < few = 50 first at k = 40.
+  EXPECT_EQ(zooms[0].generation, 40);
+  EXPECT_EQ(zooms[0].parameter, 0u);
+  EXPECT_EQ(zooms[0].name, "a");
+  EXPECT_EQ(zooms[0].half, c.half);
+  EXPECT_EQ(zooms[0].before.lo, -16.0);
+  EXPECT_EQ(zooms[0].before.hi, 16.0);
+  EXPECT_EQ(zooms[0].after.lo, c.lo);
+  EXPECT_EQ(zooms[0].after.hi, c.hi);
+  EXPECT_EQ(frozen.ga.encoding().intervals()[0].lo, c.lo);
+  EXPECT_EQ(frozen.ga.encoding().intervals()[1].lo, -16.0);
+  // Everyone was re-mapped, so everyone needs a new evaluation (no option 'a' here).
+  EXPECT_EQ(frozen.ga.needs_evaluation().size(), 500u);
+  // The old region's 2^3 levels now spread over all 16 levels of the new interval.
+  std::vector<int> used(16, 0);
+  for (const Bits& genome : frozen.ga.population()) used[frozen.ga.encoding().level(genome, 0)] = 1;
+  EXPECT_EQ(std::count(used.begin(), used.end(), 1), 16);
+}
+
+INSTANTIATE_TEST_SUITE_P(Halves, DpeInTheGa,
+                         testing::Values(ZoomCase{0, 8, 'L', -16.0, 0.0}, ZoomCase{8, 8, 'U', 0.0, 16.0},
+                                         ZoomCase{4, 8, 'M', -8.0, 8.0}));
+
+TEST(DpeInTheGaNoZoom, AnEvenlySpreadPopulationNeverZooms) {
+  FrozenPopulation frozen(0, 16);
+  EXPECT_TRUE(frozen.run_until_zoom(150).empty());
+}
+
+}  // namespace
+}  // namespace evodyn
