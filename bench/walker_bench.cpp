@@ -1,0 +1,93 @@
+// Cost of the insect: a raw mj_step, mj_step plus the 30-neuron network, the full
+// control step (network, foot pins, stability, mj_step), and whole evaluations.
+#include <benchmark/benchmark.h>
+
+#include "evodyn/config.hpp"
+#include "evodyn/ctrnn.hpp"
+#include "evodyn/mujoco_model.hpp"
+#include "evodyn/tasks/walker_task.hpp"
+
+namespace evodyn {
+namespace {
+
+// A tripod's pins on, as in a walk, so the solver has the usual constraint rows.
+DataPtr standing_insect(mjModel* m) {
+  DataPtr d = make_data(m);
+  for (const char* pin : {"pin_L1", "pin_R2", "pin_L3"}) m->eq_active[mj_name2id(m, mjOBJ_EQUALITY, pin)] = 1;
+  for (int i = 0; i < m->nu; ++i) d->ctrl[i] = (i % 2 ? -0.5 : 0.5);
+  return d;
+}
+
+Ctrnn random_network(int neurons) {
+  Rng rng(7);
+  Ctrnn net(neurons);
+  for (int i = 0; i < neurons; ++i) {
+    net.set_time_constant(i, rng.uniform(0.5, 5.0));
+    net.set_threshold(i, rng.uniform(-4.0, 4.0));
+    for (int j = 0; j < neurons; ++j) net.set_weight(i, j, rng.uniform(-16.0, 16.0));
+  }
+  return net;
+}
+
+void BM_RawMjStep(benchmark::State& state) {
+  ModelPtr m = load_model("insect.xml");
+  DataPtr d = standing_insect(m.get());
+  for (auto _ : state) mj_step(m.get(), d.get());
+  benchmark::DoNotOptimize(d->qpos[0]);
+}
+BENCHMARK(BM_RawMjStep);
+
+void BM_RawMjStepPlusCtrnn(benchmark::State& state) {
+  ModelPtr m = load_model("insect.xml");
+  DataPtr d = standing_insect(m.get());
+  Ctrnn net = random_network(30);
+  for (auto _ : state) {
+    net.step(0.1);
+    mj_step(m.get(), d.get());
+  }
+  benchmark::DoNotOptimize(net.output(0));
+}
+BENCHMARK(BM_RawMjStepPlusCtrnn);
+
+std::vector<double> random_genome(const Task& task, std::uint64_t seed) {
+  Rng rng(seed);
+  const KindRanges ranges;
+  std::vector<double> params;
+  for (const auto& p : task.parameters()) params.push_back(rng.uniform(ranges.of(p.kind).lo, ranges.of(p.kind).hi));
+  return params;
+}
+
+// Full control steps, walked in trials of 220 time units with fresh random genomes.
+void BM_EnvStep(benchmark::State& state) {
+  const Config config = Config::defaults("walker");
+  WalkerTask task(config, true);
+  Rng rng(3);
+  std::uint64_t seed = 1;
+  long steps = 0;
+  for (auto _ : state) {
+    task.configure(random_genome(task, seed++));
+    task.run(task.draw_start(rng), true, 220.0);
+    steps += std::lround(220.0 / task.body().dt());
+  }
+  state.SetItemsProcessed(steps);
+  state.counters["us_per_step"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_EnvStep)->Unit(benchmark::kMillisecond);
+
+// Whole evaluations with a config's defaults: the GA's unit of work.
+void BM_Evaluation(benchmark::State& state, const char* task_name) {
+  const Config config = Config::defaults(task_name);
+  auto task = make_task(config);
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    Rng rng(seed);
+    benchmark::DoNotOptimize(task->evaluate(random_genome(*task, seed++), rng));
+  }
+  state.counters["evaluations_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_Evaluation, walker, "walker")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Evaluation, leg, "leg")->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace evodyn
