@@ -1,0 +1,52 @@
+// Evaluations per second of a CPU-bound synthetic task (a 6-neuron CTRNN run for
+// 1000 Euler steps from random states) with 1 and 2 evaluation threads.
+#include <benchmark/benchmark.h>
+
+#include "evodyn/ctrnn.hpp"
+#include "evodyn/evaluator.hpp"
+
+namespace {
+
+class CtrnnRolloutTask final : public evodyn::Task {
+ public:
+  CtrnnRolloutTask() : net_(6) {
+    for (int i = 0; i < 6 + 36; ++i) params_.push_back({"p" + std::to_string(i), evodyn::ParamKind::Weight});
+  }
+  const std::vector<evodyn::ParamSpec>& parameters() const override { return params_; }
+  double evaluate(std::span<const double> p, evodyn::Rng& rng) override {
+    for (int i = 0; i < 6; ++i) {
+      net_.set_threshold(i, p[i] / 4);
+      for (int j = 0; j < 6; ++j) net_.set_weight(j, i, p[6 + 6 * i + j]);
+    }
+    net_.randomize_states(rng, -1, 1);
+    double error = 0;
+    for (int k = 0; k < 1000; ++k) {
+      net_.step(0.1);
+      error += net_.output(0);
+    }
+    return error;
+  }
+  double worst_fitness() const override { return 1e9; }
+
+ private:
+  evodyn::Ctrnn net_;
+  std::vector<evodyn::ParamSpec> params_;
+};
+
+void BM_EvaluatorBatch(benchmark::State& state) {
+  const auto evaluator = evodyn::make_evaluator([] { return std::make_unique<CtrnnRolloutTask>(); },
+                                                static_cast<int>(state.range(0)));
+  evodyn::Rng rng(3);
+  std::vector<std::vector<double>> params(500, std::vector<double>(42));
+  std::vector<std::uint64_t> seeds(500);
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    for (double& x : params[i]) x = rng.uniform(-16, 16);
+    seeds[i] = evodyn::stream_seed(1, 0, i);
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(evaluator->evaluate(params, seeds).fitness.data());
+  state.counters["evaluations_per_second"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * params.size()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_EvaluatorBatch)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+}  // namespace
