@@ -164,8 +164,13 @@ TEST_F(RenderTest, TrackingCameraKeepsTheBodyCentred) {
   }
 }
 
-TEST_F(RenderTest, DefaultCameraFollowsTheFirstBodyAndRejectsUnknownNames) {
+TEST_F(RenderTest, DefaultCameraFollowsABodyOnAnOpenFloorAndRejectsUnknownNames) {
   EXPECT_EQ(tracked_body(model_.get(), CameraSettings{}), mj_name2id(model_.get(), mjOBJ_BODY, "cart"));
+  const ModelPtr arena = load_model_from_string(
+      R"(<mujoco><worldbody><geom type="plane" size="5 5 .1"/><geom type="box" pos="5 0 0" size=".1 5 .2"/>
+         <body name="agent"><joint type="slide" axis="1 0 0"/><geom size=".5"/></body></worldbody></mujoco>)",
+      "arena fixture");
+  EXPECT_EQ(tracked_body(arena.get(), CameraSettings{}), -1) << "an arena is filmed whole";
   EXPECT_EQ(tracked_body(model_.get(), fixed()), -1);
   CameraSettings wrong;
   wrong.track = "torso";

@@ -3,10 +3,20 @@
 #include "evodyn/error.hpp"
 
 namespace evodyn {
+namespace {
+
+bool world_draws_an_arena(const mjModel* model) {
+  for (int g = 0; g < model->ngeom; ++g)
+    if (model->geom_bodyid[g] == 0 && model->geom_type[g] != mjGEOM_PLANE) return true;
+  return false;
+}
+
+}  // namespace
 
 int tracked_body(const mjModel* model, const CameraSettings& settings) {
   if (settings.track == "world") return -1;
   if (settings.track.empty()) {
+    if (world_draws_an_arena(model)) return -1;
     for (int b = 1; b < model->nbody; ++b)
       if (model->body_parentid[b] == 0) return b;
     return -1;
@@ -21,11 +31,12 @@ SceneCamera::SceneCamera(const mjModel* model, const CameraSettings& settings)
   mjv_defaultCamera(&camera_);
   camera_.type = mjCAMERA_FREE;
   for (int i = 0; i < 3; ++i) camera_.lookat[i] = model->stat.center[i];
-  // The extent spans the whole model (arena walls included), so 1.5x frames it
-  // with a margin at the default elevation.
-  camera_.distance = settings.distance > 0.0 ? settings.distance : 1.5 * model->stat.extent;
-  camera_.azimuth = settings.azimuth;
-  camera_.elevation = settings.elevation;
+  const bool following = body_ >= 0;
+  // MuJoCo's extent is about twice the model's radius: 1.5x frames a body with its
+  // surroundings, 0.65x fits an arena seen from straight above (45 degree field of view).
+  camera_.distance = settings.distance.value_or((following ? 1.5 : 0.65) * model->stat.extent);
+  camera_.azimuth = settings.azimuth.value_or(90.0);
+  camera_.elevation = settings.elevation.value_or(following ? -45.0 : -90.0);
 }
 
 mjvCamera& SceneCamera::aim(const mjData* data) {

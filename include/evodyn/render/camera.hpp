@@ -1,19 +1,21 @@
 #pragma once
-// Where the renderer looks from. By default the camera follows the subtree centre
-// of mass of the first body under the world (the agent or the torso), so a body
-// that walks or drives away stays in view; "world" keeps a fixed camera on the
-// model's centre instead (all of an arena in one view, or a test's fixed frame).
+// Where the renderer looks from. A body on an open floor (the walker's torso) is
+// followed: the look-at point is the subtree centre of mass of the first body
+// under the world. A model whose world body draws more than a floor (the
+// chemotaxis arena: walls and patch) is filmed whole from above by a fixed camera,
+// so the path to the patch stays in one frame. --track overrides either choice.
 #include <mujoco/mujoco.h>
 
+#include <optional>
 #include <string>
 
 namespace evodyn {
 
 struct CameraSettings {
-  std::string track;        // body name, "world" for a fixed camera, "" for the first body under the world
-  double distance = 0.0;    // 0: a multiple of the model's extent (see SceneCamera)
-  double azimuth = 90.0;    // degrees about +z; 90 looks along +y, so +x runs to the right
-  double elevation = -30.0; // degrees; negative looks down
+  std::string track;                 // body name, "world" (fixed camera), or "" (the choice above)
+  std::optional<double> distance;    // default: 1.5 x the model's extent when following, 0.65 x when fixed
+  std::optional<double> azimuth;     // degrees about +z; default 90: looking along +y, +x runs to the right
+  std::optional<double> elevation;   // degrees, negative looks down; default -45 following, -90 fixed
 };
 
 // The body the settings follow, or -1 for a fixed camera; throws Error for an unknown name.
