@@ -1,4 +1,5 @@
 #include <chrono>
+#include <cmath>
 
 #include "evodyn/atomic_file.hpp"
 #include "evodyn/checkpoint.hpp"
@@ -90,6 +91,12 @@ class EvolutionRun {
       seeds_[k] = stream_seed(run_seed, generation, indices[k]);
     }
     const BatchResult result = evaluator_->evaluate(params_, seeds_);
+    // JSON has no NaN or infinity: a non-finite error would make the checkpoint unreadable.
+    for (std::size_t k = 0; k < indices.size(); ++k)
+      if (!std::isfinite(result.fitness[k]))
+        throw Error("task '" + config_.task_name() + "' returned a non-finite error (" +
+                    std::to_string(result.fitness[k]) + ") for genome " + std::to_string(indices[k]) +
+                    " of generation " + std::to_string(generation));
     ga_.record(indices, result.fitness, static_cast<std::int64_t>(result.diverged));
     session_trials_ += static_cast<std::int64_t>(indices.size());
   }
