@@ -69,6 +69,7 @@ TEST(GaitAnalysis, PerfectTripodIsRecognisedWithTheConstructedNumbers) {
     EXPECT_NEAR(*g.phase, phase, 1e-9) << label;
     EXPECT_NEAR(g.duty_factor, 0.7, 1e-9) << label;
     EXPECT_NEAR(*g.phase_spread, 0.0, 1e-6) << label;
+    EXPECT_FALSE(std::signbit(*g.phase_spread)) << label;  // no "-0.000" in tables
   }
   EXPECT_DOUBLE_EQ(*s.stable_fraction, 1.0);
   EXPECT_EQ(*s.falls, 0);

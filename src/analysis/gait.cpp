@@ -84,7 +84,9 @@ std::optional<PhaseEstimate> phase_against(std::span<const double> onsets, std::
   const double mean = std::atan2(sum_sin, sum_cos) / (2.0 * std::numbers::pi);
   // Circular standard deviation sqrt(-2 ln R), in cycles; R is kept off 0 so
   // phases that cancel out report a large, finite spread.
-  const double spread = std::sqrt(-2.0 * std::log(std::clamp(length, 1e-12, 1.0))) / (2.0 * std::numbers::pi);
+  // (max with +0.0 also turns the -0.0 of a perfect lock into 0.)
+  const double spread =
+      std::sqrt(std::max(0.0, -2.0 * std::log(std::clamp(length, 1e-12, 1.0)))) / (2.0 * std::numbers::pi);
   return PhaseEstimate{wrap_phase(mean), spread};
 }
 
