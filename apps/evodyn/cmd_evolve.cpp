@@ -6,7 +6,6 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "evodyn/number_format.hpp"
 #include "evodyn/run.hpp"
 
 namespace evodyn::cli {
@@ -36,6 +35,13 @@ std::function<void(const RunProgress&)> progress_line() {
   };
 }
 
+// Six significant digits on screen; the files hold the exact values.
+std::string brief(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", x);
+  return text;
+}
+
 void print_summary(const RunSummary& s) {
   if (!s.finished) {
     std::cout << "paused after generation " << s.generations - 1 << " (" << s.trials
@@ -44,9 +50,9 @@ void print_summary(const RunSummary& s) {
   }
   std::cout << (s.was_already_finished ? "already finished: " : "finished: ") << s.stop_reason << "; "
             << s.trials << " trials, " << s.generations << " generations, " << duration_text(s.seconds)
-            << "; best " << format_shortest(s.selected_fitness) << " (selected, one draw)";
+            << "; best " << brief(s.selected_fitness) << " (selected, one draw)";
   if (s.rescored_mean)
-    std::cout << ", re-scored " << format_shortest(*s.rescored_mean) << " +- " << format_shortest(*s.rescored_std)
+    std::cout << ", re-scored " << brief(*s.rescored_mean) << " +- " << brief(*s.rescored_std)
               << " over " << s.rescore_draws << " draws";
   std::cout << "; results in " << s.dir.string() << "\n";
 }
