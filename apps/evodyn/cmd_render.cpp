@@ -49,6 +49,8 @@ CommandRegistrar registrar{"render", "Film a saved genome off-screen: PNG frames
   app.add_flag("--shadows", o->render.shadows, "Render shadows (about 3x slower)");
   app.add_flag("--reflections", o->render.reflections, "Render reflections");
   app.add_flag("--skybox", o->render.skybox, "Render the model's skybox");
+  app.add_option("--multisamples", o->render.multisamples, "Anti-aliasing samples per pixel (0: none, ~2.5x faster)")
+      ->capture_default_str();
   app.add_option("--render-threads", o->render.render_threads,
                  "Mesa llvmpipe rasteriser threads (LP_NUM_THREADS; 0 renders on the calling thread). Keep 1 "
                  "beside a running `evodyn evolve`")

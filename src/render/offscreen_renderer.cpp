@@ -37,10 +37,12 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const RenderSettings&
     throw Error("render: width and height must be in [16, 8192], got " + std::to_string(settings.width) + "x" +
                 std::to_string(settings.height));
   if (settings.render_threads < 0) throw Error("render: --render-threads must be >= 0");
+  if (settings.multisamples < 0 || settings.multisamples > 16) throw Error("render: --multisamples must be in [0, 16]");
   // MuJoCo sizes its offscreen framebuffer from <visual><global offwidth offheight>
   // (640x480 unless the MJCF says otherwise): resize it on our copy to fit the frame.
   layout_->vis.global.offwidth = settings.width;
   layout_->vis.global.offheight = settings.height;
+  layout_->vis.quality.offsamples = settings.multisamples;
 
   limit_rasteriser_threads(settings.render_threads);
   gl_context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);

@@ -28,6 +28,7 @@ struct RenderSettings {
   bool shadows = false;
   bool reflections = false;
   bool skybox = false;
+  int multisamples = 4;  // anti-aliasing samples per pixel (MuJoCo's default); 0 = none
 };
 
 class OffscreenRenderer {

@@ -1,0 +1,168 @@
+// Rendering a real task: a chemotaxis agent driven straight by a hand-made
+// controller appears on the frames where the simulation puts it, and
+// `evodyn render` films a genome file into the promised outputs.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "evodyn/genome_file.hpp"
+#include "evodyn/render/offscreen_renderer.hpp"
+#include "evodyn/render/png_file.hpp"
+#include "evodyn/task.hpp"
+
+namespace evodyn {
+namespace {
+
+Config single_sensor_config() {
+  Config config = Config::defaults("chemotaxis");
+  config.set("task.architecture", std::string("single5"));
+  return config;
+}
+
+// The single-sensor network with both motor outputs saturated on (thresholds far
+// below zero): the agent drives straight ahead at top speed from its start.
+std::vector<double> straight_ahead_parameters() {
+  const int n = 5;
+  std::vector<double> p(2 * n + n * n, 0.0);
+  for (int i = 0; i < n; ++i) p[i] = 1.0;
+  p[n + 1] = p[n + 2] = -16.0;
+  return p;
+}
+
+struct PixelCentre {
+  double x = 0, y = 0;
+  int count = 0;
+};
+
+// The agent's body is the only saturated blue in the arena.
+PixelCentre blue_centre(const RgbImage& image) {
+  PixelCentre c;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.row(y) + x * 3;
+      if (p[2] > 120 && p[2] > p[0] + 60 && p[2] > p[1] + 40) {
+        c.x += x + 0.5;
+        c.y += y + 0.5;
+        ++c.count;
+      }
+    }
+  if (c.count) c.x /= c.count, c.y /= c.count;
+  return c;
+}
+
+// Renders every 100th step and checks the agent against the camera's projection.
+class ProjectionCheck : public StepObserver {
+ public:
+  void on_step(const mjModel* model, const mjData* data, double) override {
+    if (step_++ % 100 != 0) return;
+    if (!renderer_) {
+      RenderSettings settings;
+      settings.width = settings.height = 240;
+      renderer_ = std::make_unique<OffscreenRenderer>(model, settings);
+      camera_ = std::make_unique<SceneCamera>(model, CameraSettings{});
+      agent_ = mj_name2id(model, mjOBJ_BODY, "agent");
+    }
+    renderer_->render(model, data, *camera_, "", frame_);
+    const PixelCentre seen = blue_centre(frame_);
+    const auto expected = renderer_->project(data->xpos + 3 * agent_);
+    EXPECT_GT(seen.count, 10) << "step " << step_;
+    EXPECT_NEAR(seen.x, expected[0], 2.0) << "step " << step_;
+    EXPECT_NEAR(seen.y, expected[1], 2.0) << "step " << step_;
+    track_.push_back({data->xpos[3 * agent_], data->xpos[3 * agent_ + 1], seen.x, seen.y});
+  }
+  std::vector<std::array<double, 4>> track_;  // world x, y; pixel x, y
+
+ private:
+  std::unique_ptr<OffscreenRenderer> renderer_;
+  std::unique_ptr<SceneCamera> camera_;
+  RgbImage frame_;
+  int agent_ = -1;
+  int step_ = 0;
+};
+
+TEST(RenderChemotaxis, AgentIsDrawnWhereTheSimulationPutsIt) {
+  const auto task = make_task(single_sensor_config());
+  ProjectionCheck check;
+  Rng rng(1);
+  task->play(straight_ahead_parameters(), rng, 0, check);
+  ASSERT_GE(check.track_.size(), 5u);
+  const auto& first = check.track_.front();
+  const auto& last = check.track_.back();
+  // The overhead camera has +x to the right and +y up the image.
+  const double world_dx = last[0] - first[0], world_dy = last[1] - first[1];
+  ASSERT_GT(std::hypot(world_dx, world_dy), 50.0) << "the hand-made controller must move the agent";
+  EXPECT_GT((last[2] - first[2]) * world_dx, 0.0);
+  EXPECT_LT((last[3] - first[3]) * world_dy, 0.0);
+}
+
+struct CliResult {
+  int status;
+  std::string output;
+};
+
+CliResult run_cli(const std::string& args) {
+  const std::string command = std::string(EVODYN_BINARY) + " " + args + " 2>&1";
+  std::FILE* pipe = popen(command.c_str(), "r");
+  CliResult run{-1, {}};
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) run.output.append(buffer, n);
+  run.status = pclose(pipe);
+  return run;
+}
+
+class RenderCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::path(testing::TempDir()) / "evodyn_render_cli";
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    GenomeRecord genome{single_sensor_config()};
+    genome.parameters = straight_ahead_parameters();
+    std::ofstream(dir_ / "genome.json") << genome_to_json(genome).dump();
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+};
+
+TEST_F(RenderCli, FilmsAGenomeIntoFramesAndAFilmstrip) {
+  const CliResult run = run_cli("render --genome " + (dir_ / "genome.json").string() + " --out " + (dir_ / "film").string() +
+                          " --width 96 --height 72 --fps 5 --speed 5 --duration 20 --frames-every 5 --no-video");
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("filmed 21 frames"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("--no-video"), std::string::npos) << run.output;
+  for (const char* frame : {"frame_00000.png", "frame_00005.png", "frame_00020.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "film" / "frames" / frame)) << frame;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "film" / "video.mp4"));
+  const RgbImage strip = read_png(dir_ / "film" / "filmstrip.png");
+  EXPECT_EQ(strip.width, 8 * 48 + 7 * 4);
+  EXPECT_EQ(strip.height, 36);
+}
+
+TEST_F(RenderCli, BadRequestsAreOneLineErrors) {
+  const std::string base = "render --genome " + (dir_ / "genome.json").string() + " --out " + (dir_ / "bad").string();
+  CliResult run = run_cli(base + " --track torso");
+  EXPECT_EQ(WEXITSTATUS(run.status), 1);
+  EXPECT_NE(run.output.find("--track torso"), std::string::npos) << run.output;
+  run = run_cli(base + " --lesion");
+  EXPECT_EQ(WEXITSTATUS(run.status), 1);
+  EXPECT_NE(run.output.find("--lesion"), std::string::npos) << run.output;
+  run = run_cli(base + " --trial 9");
+  EXPECT_EQ(WEXITSTATUS(run.status), 1);
+  EXPECT_NE(run.output.find("trial 9"), std::string::npos) << run.output;
+}
+
+TEST(RenderCliHelp, ListsEveryOption) {
+  const CliResult run = run_cli("render --help");
+  ASSERT_EQ(run.status, 0);
+  for (const char* option : {"--genome", "--model", "--out", "--width", "--height", "--fps", "--speed", "--duration",
+                             "--trial", "--seed", "--camera-distance", "--azimuth", "--elevation", "--track",
+                             "--no-video", "--frames-every", "--filmstrip-frames", "--render-threads", "--lesion",
+                             "--multisamples", "--shadows"})
+    EXPECT_NE(run.output.find(option), std::string::npos) << option;
+}
+
+}  // namespace
+}  // namespace evodyn
