@@ -66,7 +66,8 @@ CommandRegistrar registrar{"analyze gait", "Walk a walker genome once and report
     if (!o->model.empty()) genome.config.set("task.model", o->model);
     const double duration = o->duration > 0.0 ? o->duration : genome.config.get_double("task.duration");
 
-    Rng rng(o->seed);
+    // The stream of `evodyn replay --seed S`'s first walk, so both show the same walk.
+    Rng rng(stream_seed(o->seed, 0, 0));
     const WalkRecording walk = record_walk(genome.config, genome.parameters, rng, o->lesion, duration);
     const GaitOptions options{.transient = o->transient.value_or(0.25 * duration), .tripod_tolerance = o->tolerance};
     const GaitSummary summary = analyze_gait(walk.gait, options);
