@@ -9,6 +9,7 @@
 #include <regex>
 
 #include "evodyn/error.hpp"
+#include "evodyn/rng.hpp"
 #include "evodyn/mujoco_model.hpp"
 #include "evodyn/tasks/walker_body.hpp"
 
@@ -126,6 +127,29 @@ TEST(WalkerBody, OneLegMovesTheBodyOnlyWhileItsFootIsDown) {
   body.set_foot(0, false);
   for (int k = 0; k < 5; ++k) body.step();
   EXPECT_EQ(body.body_x(), last) << "lifting the only foot is a fall: the body stops";
+}
+
+// Feet flipped at random with random commands: MuJoCo stays quiet, the body never
+// moves while unsupported, and stays within reach of its feet.
+TEST(WalkerBody, RandomFootFlippingStaysWellBehaved) {
+  ModelPtr model = load_model("insect.xml");
+  InsectBody body(model.get(), "insect.xml");
+  std::vector<double> zero(body.leg_count(), 0.0);
+  body.reset(zero);
+  Rng rng(17);
+  const std::size_t warnings_before = mujoco_warning_count();
+  for (int k = 0; k < 5000; ++k) {
+    for (int i = 0; i < body.leg_count(); ++i) {
+      if (rng.uniform() < 0.05) body.set_foot(i, !body.foot_down(i));
+      body.set_command(i, rng.uniform(-1.0, 1.0));
+    }
+    const bool supported = body.stable();
+    const double before = body.body_x();
+    ASSERT_NO_THROW(body.step());
+    if (!supported) ASSERT_EQ(body.body_x(), before);
+  }
+  EXPECT_EQ(mujoco_warning_count(), warnings_before);
+  EXPECT_LT(std::abs(body.body_x()), 1e4);
 }
 
 std::string insect_xml() {

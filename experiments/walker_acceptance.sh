@@ -1,0 +1,114 @@
+#!/usr/bin/env bash
+# Section 5 acceptance experiments: single legs evolved reflexive, as central pattern
+# generators and mixed; the lesion of their sensors; hexapods evolved with sensors from
+# scratch (how many reach a statically stable tripod at >= 70% of the best speed seen);
+# mixed hexapods walked with and without sensors. Prints one table.
+#
+# Defaults are the paper's budgets (80,000 trials per leg run, 100,000 per hexapod run,
+# population 500); smaller budgets for a look:
+#   SEEDS="1 2" LEG_TRIALS=10000 WALKER_TRIALS=20000 POP=100 experiments/walker_acceptance.sh
+# Finished runs (result.json present) are reused, so the script can be re-run to add seeds.
+set -euo pipefail
+
+EVODYN=${EVODYN:-build/bin/evodyn}
+OUT=${OUT:-runs/walker_acceptance}
+SEEDS=${SEEDS:-"1 2 3 4 5"}
+MIXED_SEEDS=${MIXED_SEEDS:-"1 2"}
+LEG_TRIALS=${LEG_TRIALS:-80000}
+WALKER_TRIALS=${WALKER_TRIALS:-100000}
+POP=${POP:-500}
+MUTATION=${MUTATION:-}          # empty: the config's (0.0001)
+THREADS=${THREADS:-2}
+WALK=${WALK:-220}               # time units walked when judging a controller
+PARTS=${PARTS:-"legs walkers"}  # run only some of the experiments; the table needs both
+mkdir -p "$OUT"
+
+evolve() {  # config name, seed, trials
+  local dir="$OUT/$1-s$2"
+  [[ -f "$dir/result.json" ]] && return 0
+  local extra=()
+  [[ -n "$MUTATION" ]] && extra+=(--set "ga.mutation_rate=$MUTATION")
+  echo "evolving $1 seed $2 ($3 trials)" >&2
+  "$EVODYN" evolve --config "configs/$1.toml" --seed "$2" --threads "$THREADS" --quiet --out "$dir" \
+    --set "ga.total_trials=$3" --set "ga.population_size=$POP" "${extra[@]}" >&2
+}
+
+judge() {  # run name, seed: gait of the best genome with and without sensors, as JSON files
+  local dir="$OUT/$1-s$2"
+  "$EVODYN" analyze gait --genome "$dir/best.json" --duration "$WALK" --json > "$dir/gait_sensors.json"
+  "$EVODYN" analyze gait --genome "$dir/best.json" --duration "$WALK" --lesion --json > "$dir/gait_lesion.json"
+}
+
+if [[ " $PARTS " == *" legs "* ]]; then
+  for condition in reflexive cpg mixed; do
+    for seed in $SEEDS; do
+      evolve "leg_$condition" "$seed" "$LEG_TRIALS"
+      judge "leg_$condition" "$seed"
+    done
+  done
+fi
+if [[ " $PARTS " == *" walkers "* ]]; then
+  for seed in $SEEDS; do
+    evolve walker_reflexive "$seed" "$WALKER_TRIALS"
+    judge walker_reflexive "$seed"
+  done
+  for seed in $MIXED_SEEDS; do
+    evolve walker_mixed "$seed" "$WALKER_TRIALS"
+    judge walker_mixed "$seed"
+  done
+fi
+[[ "$PARTS" == "legs walkers" ]] || exit 0
+
+OUT="$OUT" SEEDS="$SEEDS" MIXED_SEEDS="$MIXED_SEEDS" python3 - <<'PY'
+import json, os
+out, seeds, mixed_seeds = os.environ["OUT"], os.environ["SEEDS"].split(), os.environ["MIXED_SEEDS"].split()
+
+def load(run, seed, which):
+    with open(f"{out}/{run}-s{seed}/gait_{which}.json") as f:
+        return json.load(f)
+
+def steps(g):  # swing onsets after the transient
+    return min(l["swing_onsets"] for l in g["legs"].values())
+
+def rhythmic(g):  # keeps stepping after the transient: at least three swings per leg
+    return steps(g) >= 3
+
+print(f"{'run':<24}{'seed':>5}{'distance':>10}{'speed':>8}{'steps':>6}{'stable%':>8}"
+      f"{'tripod':>7}{'lesion dist':>12}{'lesion steps':>13}")
+def row(run, seed, a, b):
+    stable = a.get("stable_fraction")
+    tripod = a.get("tripod")
+    print(f"{run:<24}{seed:>5}{a['distance']:>10.1f}{a['speed']:>8.3f}{steps(a):>6}"
+          f"{(100 * stable if stable is not None else float('nan')):>8.1f}"
+          f"{('-' if tripod is None else 'yes' if tripod else 'no'):>7}{b['distance']:>12.1f}{steps(b):>13}")
+
+summary = []
+for condition in ["reflexive", "cpg", "mixed"]:
+    run = f"leg_{condition}"
+    ok = 0
+    for s in seeds:
+        a, b = load(run, s, "sensors"), load(run, s, "lesion")
+        row(run, s, a, b)
+        ok += rhythmic(a if condition != "cpg" else b)
+    summary.append(f"single leg {condition}: {ok} of {len(seeds)} seeds step rhythmically "
+                   f"({'without' if condition == 'cpg' else 'with'} the sensor)")
+reflex = [(s, load("leg_reflexive", s, "sensors"), load("leg_reflexive", s, "lesion")) for s in seeds]
+stops = sum(rhythmic(a) and not rhythmic(b) for _, a, b in reflex)
+summary.append(f"lesion of reflexive legs: {stops} of {len(seeds)} step with the sensor and stop without it")
+cpgs = [load("leg_cpg", s, "lesion") for s in seeds]
+summary.append(f"CPG legs without sensor: {sum(map(rhythmic, cpgs))} of {len(seeds)} keep stepping")
+
+walkers = [(s, load("walker_reflexive", s, "sensors"), load("walker_reflexive", s, "lesion")) for s in seeds]
+for s, a, b in walkers: row("walker_reflexive", s, a, b)
+best = max(a["speed"] for _, a, _ in walkers)
+good = [s for s, a, _ in walkers
+        if a.get("tripod") and a.get("falls", 1) == 0 and a["speed"] >= 0.7 * best]
+summary.append(f"hexapod with sensors: {len(good)} of {len(seeds)} seeds reach a statically stable tripod "
+               f"at >= 70% of the best speed seen ({best:.3f}); seeds {' '.join(good) or '-'}")
+mixed = [(s, load("walker_mixed", s, "sensors"), load("walker_mixed", s, "lesion")) for s in mixed_seeds]
+for s, a, b in mixed: row("walker_mixed", s, a, b)
+both = sum(rhythmic(a) and rhythmic(b) and a["speed"] > 0 and b["speed"] > 0 for _, a, b in mixed)
+summary.append(f"mixed hexapods: {both} of {len(mixed_seeds)} walk both with and without sensors")
+print()
+print("\n".join(summary))
+PY
