@@ -187,11 +187,14 @@ TEST(ChemotaxisTask, DefaultStartsAreFourDiagonalPointsAwayFromThePatch) {
   ChemotaxisTask task(config);
   ASSERT_EQ(task.starts().size(), 4u);
   const double h = task.agent().arena().half_width;
-  for (const auto& s : task.starts()) {
+  const double degree = std::numbers::pi / 180;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const auto& s = task.starts()[k];
     EXPECT_NEAR(std::abs(s.x), config.get_double("task.start_distance") * h, 1e-9);
     EXPECT_NEAR(std::abs(s.y), std::abs(s.x), 1e-9);
-    const double toward = std::atan2(-s.y, -s.x);
-    EXPECT_NEAR(std::abs(std::remainder(s.heading - toward, 2 * std::numbers::pi)), 20 * std::numbers::pi / 180, 1e-9);
+    // Headings relative to the patch direction: 20, 110, 200, 290 degrees.
+    const double relative = std::remainder(s.heading - std::atan2(-s.y, -s.x), 2 * std::numbers::pi);
+    EXPECT_NEAR(relative, std::remainder((20.0 + 90.0 * k) * degree, 2 * std::numbers::pi), 1e-9) << k;
   }
   EXPECT_EQ(task.steps(), 1000);
 }

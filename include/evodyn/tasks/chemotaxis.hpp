@@ -116,8 +116,10 @@ class ChemotaxisTask final : public Task {
 void declare_chemotaxis_keys(Schema& schema);
 // The trial starts of a config: task.starts if given (x, y, heading in degrees, flattened),
 // else task.start_count points on the arena's diagonals (evenly spaced in angle from 45
-// degrees) at task.start_distance of the half-width on each axis, heading toward the patch
-// centre turned by task.start_heading_offset degrees (alternating sign).
+// degrees) at task.start_distance of the half-width on each axis; the first heads
+// task.start_heading_offset degrees off the direction of the patch and each next one turns a
+// further 360 / start_count degrees, so some start facing away from the patch (agents
+// evolved only on starts facing the patch fail from behind).
 std::vector<ChemotaxisStart> chemotaxis_starts(const Config& config, const ChemotaxisArena& arena);
 
 }  // namespace evodyn

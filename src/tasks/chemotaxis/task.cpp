@@ -23,10 +23,11 @@ void declare_chemotaxis_keys(Schema& s) {
   s.add({"task.starts", T::DoubleList, std::vector<double>{},
          "Explicit trial starts [[x, y, heading_degrees], ...] in px; empty: the diagonal starts below"});
   s.add({"task.start_count", T::Int, std::int64_t{4}, "Number of generated starts (evenly spaced in angle from 45 degrees)", 1, 1000});
-  s.add({"task.start_distance", T::Double, 0.8,
+  s.add({"task.start_distance", T::Double, 0.75,
          "Generated starts sit at this fraction of the arena half-width (on each axis at the diagonals)", 0, 1.5});
   s.add({"task.start_heading_offset", T::Double, 20.0,
-         "Degrees between a generated start's heading and the direction of the patch (sign alternates)", -180, 180});
+         "Degrees between the first generated start's heading and the direction of the patch; each next start "
+         "turns a further 360 / start_count degrees, so the starts face the patch from every side", -360, 360});
   s.add({"task.neuron_state_range", T::DoubleList, std::vector<double>{-1.0, 1.0},
          "Initial neuron states are drawn uniformly from [lo, hi] each trial"});
   s.add({"task.sensor_transform", T::String, std::string("log"),
@@ -55,7 +56,7 @@ std::vector<ChemotaxisStart> chemotaxis_starts(const Config& config, const Chemo
     const double angle = std::numbers::pi / 4 + 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(count);
     ChemotaxisStart start{reach * std::cos(angle), reach * std::sin(angle), 0.0};
     const double toward_patch = std::atan2(arena.patch_y - start.y, arena.patch_x - start.x);
-    start.heading = toward_patch + (k % 2 == 0 ? offset : -offset);
+    start.heading = toward_patch + offset + 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(count);
     starts.push_back(start);
   }
   return starts;

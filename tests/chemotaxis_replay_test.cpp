@@ -1,0 +1,102 @@
+// `evodyn replay` and `evodyn analyze behavior` on a chemotaxis genome write what the
+// renderer, the report scripts and the acceptance experiment read.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include "evodyn/atomic_file.hpp"
+#include "evodyn/plot.hpp"
+#include "evodyn/replay.hpp"
+#include "evodyn/task.hpp"
+
+namespace evodyn {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ChemotaxisReplay : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("chemotaxis_replay_test_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    GenomeRecord genome{Config::defaults("chemotaxis")};
+    genome.config.set("task.duration", 5.0);
+    const auto task = make_task(genome.config);
+    const Encoding encoding = make_encoding(genome.config, *task);
+    Rng rng(4);
+    genome.bits.resize(encoding.bit_count());
+    for (auto& b : genome.bits) b = rng.bit();
+    genome.parameters = encoding.decode(genome.bits);
+    genome_path_ = dir_ / "best.json";
+    write_file_atomically(genome_path_, genome_to_json(genome).dump());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path dir_, genome_path_;
+};
+
+TEST_F(ChemotaxisReplay, WritesSummaryTrajectoryAndFigure) {
+  ReplayOptions options;
+  options.out = dir_ / "replay";
+  options.random_starts = 3;
+  options.seed = 9;
+  fs::create_directories(options.out);
+  find_replay("chemotaxis")(read_genome_file(genome_path_), options);
+
+  const auto summary = nlohmann::json::parse(read_file(options.out / "summary.json"));
+  ASSERT_TRUE(summary["trials"].is_array());
+  ASSERT_EQ(summary["trials"].size(), 3u);
+  for (const auto& trial : summary["trials"]) {
+    ASSERT_EQ(trial["start"].size(), 3u);
+    for (const auto& v : trial["start"]) EXPECT_TRUE(v.is_number());
+    EXPECT_GE(trial["final_distance"].get<double>(), 0.0);
+  }
+  EXPECT_TRUE(summary["success_fraction"].is_number());
+
+  // One header line and one row per step (50 steps of 0.1) of each trial.
+  std::ifstream csv(options.out / "trajectory.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("trial,time,x,y,heading,distance,intensity_sensor_left", 0), 0u);
+  int rows = 0;
+  std::string last;
+  while (std::getline(csv, line)) {
+    ++rows;
+    last = line;
+  }
+  EXPECT_EQ(rows, 150);
+  EXPECT_EQ(last.rfind("2,5,", 0), 0u);
+  if (gnuplot_available()) EXPECT_GT(fs::file_size(options.out / "trajectories.png"), 1000u);
+}
+
+TEST_F(ChemotaxisReplay, ExplicitStartIsPlayedAsGiven) {
+  ReplayOptions options;
+  options.out = dir_ / "explicit";
+  options.starts = {{30.0, -40.0, 90.0}};
+  fs::create_directories(options.out);
+  find_replay("chemotaxis")(read_genome_file(genome_path_), options);
+  const auto summary = nlohmann::json::parse(read_file(options.out / "summary.json"));
+  ASSERT_EQ(summary["trials"].size(), 1u);
+  EXPECT_EQ(summary["trials"][0]["start"], nlohmann::json({30.0, -40.0, 90.0}));
+}
+
+TEST_F(ChemotaxisReplay, BehaviorAnalysisReportsTheSuccessFraction) {
+  const fs::path out = dir_ / "behavior.json";
+  const std::string command = std::string(EVODYN_BINARY) + " analyze behavior --json --starts 4 --genome " +
+                              genome_path_.string() + " > " + out.string();
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const auto report = nlohmann::json::parse(read_file(out));
+  EXPECT_EQ(report["trials"].size(), 4u);
+  const double fraction = report["success_fraction"].get<double>();
+  EXPECT_GE(fraction, 0.0);
+  EXPECT_LE(fraction, 1.0);
+  EXPECT_EQ(report["within_radius"].get<double>(), 20.0);
+  EXPECT_TRUE(report["trials"][0]["near_patch"]["class"].is_string());
+}
+
+}  // namespace
+}  // namespace evodyn
