@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""Reproduce Beer & Gallagher (1992) from one command: evolve every experiment of the paper (reusing
+finished runs and resuming interrupted ones), analyse the evolved controllers, redraw the figures and
+write docs/REPRODUCTION.md (paper scale) or docs/REPRODUCTION-<scale>.md with a verdict per claim.
+
+    python3 experiments/reproduce.py --scale quick|paper [--only NAME ...] [--jobs 1] [--evodyn build/bin/evodyn]
+
+Python 3 standard library only; figures through gnuplot.
+"""
+import argparse
+import fnmatch
+import os
+import subprocess
+import sys
+import time
+import traceback
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from reproduction import plan  # noqa: E402
+from reproduction.claims import Finding  # noqa: E402
+from reproduction.claims_chemotaxis import CLAIMS as CHEMOTAXIS  # noqa: E402
+from reproduction.claims_locomotion import CLAIMS as LOCOMOTION  # noqa: E402
+from reproduction.claims_search import CLAIMS as SEARCH  # noqa: E402
+from reproduction.report import render, write_atomically  # noqa: E402
+from reproduction.runs import Evodyn, EvodynError, RunFolders, run_all  # noqa: E402
+from reproduction.study import Study  # noqa: E402
+
+REPO = Path(__file__).resolve().parent.parent
+CLAIMS = CHEMOTAXIS + SEARCH + LOCOMOTION
+
+
+def arguments():
+    names = [e.name for e in plan.EXPERIMENTS]
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                epilog="experiments: " + ", ".join(names))
+    p.add_argument("--scale", choices=plan.SCALES, required=True)
+    p.add_argument("--only", nargs="+", metavar="NAME",
+                   help="run only these experiments (shell patterns, e.g. 'chemotaxis*'); the report still "
+                        "covers every finished run")
+    p.add_argument("--jobs", type=int, default=1, help="evolution runs at a time (threads are shared among them)")
+    p.add_argument("--evodyn", default="build/bin/evodyn", help="the evodyn binary")
+    a = p.parse_args()
+    if a.jobs < 1:
+        p.error("--jobs must be at least 1")
+    selected = names
+    if a.only:
+        selected = [n for n in names if any(fnmatch.fnmatch(n, pattern) for pattern in a.only)]
+        unknown = [pattern for pattern in a.only if not any(fnmatch.fnmatch(n, pattern) for n in names)]
+        if unknown:
+            p.error(f"--only {' '.join(unknown)}: no such experiment (known: {', '.join(names)})")
+    return a, selected
+
+
+def commit():
+    done = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=REPO, capture_output=True, text=True)
+    return done.stdout.strip() or "unknown"
+
+
+def assess(claims, study):
+    assessed = []
+    for claim in claims:
+        try:
+            finding = claim.assess(study)
+        except (EvodynError, OSError, KeyError, ValueError, ZeroDivisionError) as e:
+            traceback.print_exc()
+            finding = Finding("not assessed", f"the analysis failed: {e}")
+        print(f"  {finding.verdict:15s} {claim.title}", flush=True)
+        assessed.append((claim, finding))
+    return assessed
+
+
+def main():
+    a, selected = arguments()
+    started = time.monotonic()
+    try:
+        evodyn = Evodyn(a.evodyn, REPO)
+    except EvodynError as e:
+        sys.exit(f"reproduce: {e}")
+    runs_repo_dir = f"experiments/runs/{a.scale}"
+    threads = max(1, (os.cpu_count() or 1) // a.jobs)
+    folders = RunFolders(evodyn, REPO / runs_repo_dir, threads)
+    specs = plan.run_specs(a.scale, selected, runs_repo_dir)
+    print(f"{len(specs)} runs at {a.scale} scale, {a.jobs} at a time with {threads} threads each", flush=True)
+    failed = run_all(folders, specs, a.jobs, lambda line: print(line, flush=True))
+
+    figures_dir = REPO / "docs" / "figures" / a.scale
+    study = Study(evodyn, folders, a.scale, runs_repo_dir, figures_dir, REPO / runs_repo_dir / "analysis")
+    print("claims:", flush=True)
+    assessed = assess(CLAIMS, study)
+    for stale in figures_dir.glob("*.png"):
+        if stale.name not in study.figures:
+            stale.unlink()
+    report = REPO / "docs" / ("REPRODUCTION.md" if a.scale == "paper" else f"REPRODUCTION-{a.scale}.md")
+    command = f"python3 experiments/reproduce.py --scale {a.scale}"
+    write_atomically(report, render(study, assessed, commit(), command, time.monotonic() - started))
+    print(f"report: {report.relative_to(REPO)}; {time.monotonic() - started:.0f} s", flush=True)
+    if failed:
+        sys.exit(f"reproduce: {len(failed)} runs failed: {', '.join(failed)}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,274 @@
+"""Section 5, Figs. 11-13: evolved leg and hexapod controllers."""
+import math
+import statistics
+
+from . import figures, measures
+from .claims import Claim, Finding, PARTLY, REPRODUCED, NOT, best_table, decide, number, table
+
+SECTION = "5 Locomotion"
+LEGS = {"reflexive": "leg_reflexive", "CPG": "leg_cpg", "mixed": "leg_mixed"}
+WALKERS = {"reflexive": "walker_reflexive", "CPG": "walker_cpg", "mixed": "walker_mixed"}
+MODULAR = "walker_modular"
+GAIT_SEEDS = (1, 2, 3)
+RHYTHMIC_ONSETS = 3      # swing onsets per leg after the transient (a quarter of the walk)
+ABOLISHED = 0.1          # lesioned step frequency at most this share of the intact one
+SEVERE = 0.5             # lesioned distance at most this share of the intact one
+STILL_WALKS = 0.5        # without sensors, at least this share of the distance with them
+ADEQUATE = 0.5           # modular distance at least this share of the from-scratch walkers'
+FIG_START = -0.95        # Figs. 11-12: leg started at 95% of its full backward position
+# One stance stroke of the single leg: 2 L sin(range) for leg length 15 and range +-pi/6 (mjcf/leg.xml).
+STROKE = 2 * 15 * math.sin(math.pi / 6)
+FIRST_STAGE = 2 * STROKE  # a push and a coast, no stepping
+FINAL_STAGE = 0.9        # within this share of the run's final distance
+
+
+def walk(study, run, lesion=False):
+    """Means over GAIT_SEEDS random starts of one walk's gait measures."""
+    gaits = [study.gait(run, seed, lesion) for seed in GAIT_SEEDS]
+    mean = lambda values: statistics.fmean(values) if values else None
+    onsets = [statistics.fmean(leg["swing_onsets"] for leg in g["legs"].values()) for g in gaits]
+    spreads = [s for s in (measures.mean_phase_spread(g) for g in gaits) if s is not None]
+    tripods = [g["tripod"] for g in gaits if g["tripod"] is not None]
+    return {"distance": mean([g["distance"] for g in gaits]), "frequency": mean([g["step_frequency"] for g in gaits]),
+            "onsets": mean(onsets), "spread": mean(spreads),
+            "tripod": (sum(tripods) / len(tripods)) if tripods else None}
+
+
+def rhythmic(w):
+    return w["onsets"] >= RHYTHMIC_ONSETS
+
+
+def walk_row(name, w):
+    tripod = "-" if w["tripod"] is None else f"{100 * w['tripod']:.0f}%"
+    return (name, number(w["distance"]), number(w["frequency"]), number(w["onsets"]),
+            number(w["spread"]), tripod)
+
+
+WALK_HEADER = ["walk", "distance", "step frequency", "swing onsets per leg", "phase spread", "tripod"]
+
+
+def leg_traces(study, run):
+    intact = study.walk_trace(run, False, FIG_START)
+    lesioned = study.walk_trace(run, True, FIG_START)
+    return intact, lesioned
+
+
+def stages(study):
+    rows, ordered = [], []
+    for label, e in LEGS.items():
+        for r in study.runs(e):
+            top = measures.model_numeric(study.repo, r.config["task.model"], "max_speed") * r.config["task.duration"]
+            distance = [top - math.sqrt(row["best"]) for row in r.log]
+            final = distance[-1]
+            first = [next((g for g, d in enumerate(distance) if test(d)), None) for test in
+                     (lambda d: d <= FIRST_STAGE, lambda d: FIRST_STAGE < d < FINAL_STAGE * final,
+                      lambda d: d >= FINAL_STAGE * final)]
+            ok = None not in first and first[0] < first[1] < first[2]
+            ordered.append(ok)
+            rows.append((r.name, number(distance[0]), *[("-" if g is None else g) for g in first], number(final)))
+    numbers = table(["run", "best distance, generation 0", "first generation: push only (<= 2 strokes)",
+                     "stepping", "within 10% of final", "final best distance"], rows)
+    numbers += ["", f"Distances from the generation's best error: max_speed x duration - sqrt(error); "
+                    f"one stroke is {STROKE:g}. For mixed runs the error averages both conditions."]
+    verdict = decide(all(ordered), sum(ordered) >= len(ordered) / 2)
+    why = f"{sum(ordered)} of {len(ordered)} leg runs pass through the three stages in order"
+    return Finding(verdict, why + ".", numbers, [])
+
+
+def reflexive_lesion(study):
+    rows, held = [], []
+    for r in study.runs(LEGS["reflexive"]):
+        intact, lesioned = walk(study, r), walk(study, r, True)
+        held.append(rhythmic(intact) and lesioned["frequency"] <= ABOLISHED * intact["frequency"])
+        rows += [walk_row(f"{r.name} intact", intact), walk_row(f"{r.name} lesioned", lesioned)]
+    numbers = table(WALK_HEADER, rows)
+    cpg = study.runs(LEGS["CPG"])
+    reflexive = study.runs(LEGS["reflexive"])[0]
+    intact, lesioned = leg_traces(study, reflexive)
+    panels = [figures.velocity_panel(f"(A) reflexive pattern generator {reflexive.name}",
+                                     [("with sensor", intact), ("sensor removed", lesioned)])]
+    if cpg:
+        panels.append(figures.velocity_panel(f"(B) central pattern generator {cpg[0].name}",
+                                             [("without sensor", study.walk_trace(cpg[0], False, FIG_START))]))
+    figures.save(study.figure("fig11_leg_controllers.png"), panels, width=720, row_height=260)
+    verdict = decide(all(held), any(held))
+    why = f"the lesion abolishes rhythmic stepping in {sum(held)} of {len(held)} reflexive legs"
+    return Finding(verdict, why + ".", numbers, ["fig11_leg_controllers.png"])
+
+
+def cpg_success(study):
+    runs = study.runs(LEGS["CPG"])
+    walks = [walk(study, r) for r in runs]
+    succeeded = sum(rhythmic(w) for w in walks)
+    verdict = REPRODUCED if abs(succeeded - 0.8 * len(runs)) <= 0.5 else PARTLY if succeeded else NOT
+    numbers = table(WALK_HEADER, [walk_row(r.name, w) for r, w in zip(runs, walks)])
+    numbers += ["", f"{succeeded} of {len(runs)} CPG runs step rhythmically without a sensor."]
+    why = f"{succeeded} of {len(runs)} CPGs evolved (the paper: 4 of 5)"
+    return Finding(verdict, why + ".", numbers, ["fig11_leg_controllers.png"])
+
+
+def cpg_worse(study):
+    reflexive, cpg = study.runs(LEGS["reflexive"]), study.runs(LEGS["CPG"])
+    r_err = [r.result["rescored"] for r in reflexive]
+    c_err = [r.result["rescored"] for r in cpg]
+    verdict = decide(min(c_err) > max(r_err), statistics.fmean(c_err) > statistics.fmean(r_err))
+    numbers = best_table(reflexive + cpg)
+    why = {REPRODUCED: "every CPG's re-scored error exceeds every reflexive controller's",
+           PARTLY: "CPGs are worse on average, but not consistently",
+           NOT: "CPGs are not worse than reflexive controllers on average"}[verdict]
+    return Finding(verdict, why + ".", numbers, [])
+
+
+def mixed_leg(study):
+    rows, both, slower = [], [], []
+    for r in study.runs(LEGS["mixed"]):
+        intact, lesioned = walk(study, r), walk(study, r, True)
+        both.append(rhythmic(intact) and rhythmic(lesioned))
+        slower.append(lesioned["distance"] < intact["distance"])
+        rows += [walk_row(f"{r.name} with sensor", intact), walk_row(f"{r.name} without", lesioned)]
+    mixed = study.runs(LEGS["mixed"])[0]
+    intact, lesioned = leg_traces(study, mixed)
+    figures.save(study.figure("fig12_mixed_leg.png"),
+                 [figures.velocity_panel(f"Mixed leg controller {mixed.name}",
+                                         [("with sensor", intact), ("sensor removed", lesioned)])],
+                 width=720, row_height=260)
+    verdict = decide(all(b and s for b, s in zip(both, slower)), any(both))
+    why = f"{sum(both)} of {len(both)} mixed legs step both ways; {sum(slower)} go less far without the sensor"
+    return Finding(verdict, why + ".", table(WALK_HEADER, rows), ["fig12_mixed_leg.png"])
+
+
+def tripod(study):
+    rows, tripods = [], []
+    for label, e in list(WALKERS.items()) + [("modular", MODULAR)]:
+        for r in study.runs(e):
+            w = walk(study, r)
+            rows.append(walk_row(r.name, w))
+            if e != MODULAR:
+                tripods.append((w["tripod"] or 0) > 0.5)
+    traces = [(f"{r.name}", study.walk_trace(r)) for e in list(WALKERS.values()) + [MODULAR] for r in study.runs(e)[:1]]
+    panels = [figures.gait_panel(f"{name} (with its evolved sensor condition)", t, since=t["time"][-1] / 4)
+              for name, t in traces]
+    figures.save(study.figure("fig_walker_gaits.png"), panels, columns=2, width=1000, row_height=220)
+    numbers = table(WALK_HEADER, rows) + ["", f"Tripod: the share of {len(GAIT_SEEDS)} random starts whose "
+                                              "phases match the tripod within 0.1 cycle (`evodyn analyze gait`)."]
+    verdict = decide(all(tripods), sum(tripods) >= len(tripods) / 2)
+    why = f"{sum(tripods)} of {len(tripods)} walkers evolved from scratch walk in a tripod gait"
+    return Finding(verdict, why + ".", numbers, ["fig_walker_gaits.png"])
+
+
+def reflexive_walker_lesion(study):
+    rows, severe, ratios = [], [], []
+    for r in study.runs(WALKERS["reflexive"]):
+        intact, lesioned = walk(study, r), walk(study, r, True)
+        ratio = lesioned["distance"] / intact["distance"] if intact["distance"] > 0 else None
+        ratios.append(ratio)
+        severe.append(ratio is not None and ratio <= SEVERE)
+        rows += [walk_row(f"{r.name} intact", intact), walk_row(f"{r.name} sensors removed", lesioned)]
+    valid = [x for x in ratios if x is not None]
+    verdict = decide(all(severe), any(severe) or (valid and statistics.fmean(valid) <= SEVERE))
+    why = f"removing the sensors leaves {', '.join(f'{100 * x:.0f}%' for x in valid)} of the distance"
+    return Finding(verdict, why + ".", table(WALK_HEADER, rows), [])
+
+
+def mixed_walker(study):
+    rows, held = [], []
+    for r in study.runs(WALKERS["mixed"]):
+        intact, lesioned = walk(study, r), walk(study, r, True)
+        faster = intact["frequency"] > lesioned["frequency"]
+        cleaner = None not in (intact["spread"], lesioned["spread"]) and intact["spread"] < lesioned["spread"]
+        walks = intact["distance"] > 0 and lesioned["distance"] >= STILL_WALKS * intact["distance"]
+        held.append((faster, cleaner, walks))
+        rows += [walk_row(f"{r.name} with sensors", intact), walk_row(f"{r.name} without", lesioned)]
+    first = study.runs(WALKERS["mixed"])[0]
+    with_sensors, without = study.walk_trace(first), study.walk_trace(first, True)
+    since = with_sensors["time"][-1] / 4
+    figures.save(study.figure("fig13_mixed_walker_gait.png"),
+                 [figures.gait_panel(f"(A) {first.name} with sensors", with_sensors, since),
+                  figures.gait_panel(f"(B) {first.name} without sensors", without, since)],
+                 width=720, row_height=220)
+    numbers = table(WALK_HEADER, rows)
+    numbers += ["", "Per walker (higher frequency with sensors, smaller phase spread with sensors, still "
+                    f"{STILL_WALKS:.0%} of the distance without): " + "; ".join(str(h) for h in held) + "."]
+    verdict = decide(all(all(h) for h in held), any(sum(h) >= 2 for h in held))
+    why = f"{sum(all(h) for h in held)} of {len(held)} mixed walkers meet all three statements"
+    return Finding(verdict, why + ".", numbers, ["fig13_mixed_walker_gait.png"])
+
+
+def modular(study):
+    scratch = study.runs(WALKERS["reflexive"])
+    mods = study.runs(MODULAR)
+    scratch_distance = statistics.fmean(walk(study, r)["distance"] for r in scratch)
+    adequate = [walk(study, r)["distance"] >= ADEQUATE * scratch_distance for r in mods]
+    worse = statistics.fmean(r.result["rescored"] for r in mods) > statistics.fmean(r.result["rescored"] for r in scratch)
+    verdict = REPRODUCED if all(adequate) and worse else PARTLY if all(adequate) or worse else NOT
+    numbers = best_table(scratch + mods) + [""] + table(WALK_HEADER, [walk_row(r.name, walk(study, r))
+                                                                       for r in scratch + mods])
+    numbers += ["", f"Adequate: at least {ADEQUATE:.0%} of the from-scratch reflexive walkers' mean distance "
+                    f"({number(scratch_distance)}): {sum(adequate)} of {len(adequate)}; modular worse on mean "
+                    f"re-scored error: {worse}."]
+    why = {REPRODUCED: "modular controllers walk adequately but have a higher error than walkers evolved from scratch",
+           PARTLY: "only one of 'adequate' and 'not as good' holds",
+           NOT: "modular controllers are neither adequate nor worse than from-scratch ones"}[verdict]
+    return Finding(verdict, why + ".", numbers, ["fig_walker_gaits.png"])
+
+
+CLAIMS = [
+    Claim("Leg controllers pass through three evolutionary stages", SECTION,
+          "In each case, leg controllers passed through three distinct stages. First, insects appeared that planted "
+          "their foot, pushed the body as far forward as possible, and then stopped. Next, insects appeared that "
+          "were capable of rhythmically lifting their leg and swinging it forward. However, these stepping "
+          "movements were suboptimal ... In the final stage, the controllers were fine-tuned",
+          f"Each generation's best distance is put in a stage: push only (at most {FIRST_STAGE:g}, two strokes), "
+          f"stepping, or within {1 - FINAL_STAGE:.0%} of the run's final distance. Reproduced if every leg run "
+          "(all three sensor conditions) enters the three stages in that order; partly if at least half do; "
+          "otherwise not.", tuple(LEGS.values()), stages),
+    Claim("Removing the sensor of a reflexive leg controller abolishes rhythmic stepping (Fig. 11A)", SECTION,
+          "Under these conditions, we found that the controller generates only a single step; this lesion has "
+          "abolished the circuit's ability to lift the leg rhythmically. Similar results were obtained with the "
+          "other leg control networks.",
+          f"Walks from {len(GAIT_SEEDS)} random starts (`evodyn analyze gait`, with and without `--lesion`). "
+          f"Reproduced if every reflexive leg steps rhythmically (at least {RHYTHMIC_ONSETS} swing onsets after "
+          f"the transient) and lesioned steps at most {ABOLISHED:.0%} as often; partly if some do; otherwise not.",
+          (LEGS["reflexive"],), reflexive_lesion),
+    Claim("Four of five central pattern generators evolve (Fig. 11B)", SECTION,
+          "In four of five experiments, central pattern generators (CPGs) were successfully evolved.",
+          f"A CPG succeeded if it steps rhythmically (at least {RHYTHMIC_ONSETS} swing onsets after the transient, "
+          "mean over starts). Reproduced if the number of successes rounds to 4/5 of the runs (within half a run); "
+          "partly if any succeeds; otherwise not.", (LEGS["CPG"],), cpg_success),
+    Claim("CPGs perform consistently worse than reflexive controllers", SECTION,
+          "For this reason, the average performance of CPG leg controllers is consistently worse than the "
+          "performance of those leg controllers that utilize sensory feedback.",
+          "Reproduced if every CPG's re-scored error exceeds every reflexive controller's; partly if the mean does; "
+          "otherwise not.", (LEGS["reflexive"], LEGS["CPG"]), cpg_worse),
+    Claim("A mixed leg controller steps with and without its sensor, less efficiently without (Fig. 12)", SECTION,
+          "a mixed controller performs very well with its sensor intact but is also capable of rhythmically "
+          "stepping when the sensor is removed, though not as efficiently.",
+          "Reproduced if every mixed leg steps rhythmically with and without its sensor and goes less far without; "
+          "partly if some mixed leg steps both ways; otherwise not.", (LEGS["mixed"],), mixed_leg),
+    Claim("All hexapods converge on the tripod gait", SECTION,
+          "In all 11 trials, the GA converged on controllers that generated a pattern of leg movements known as the "
+          "tripod gait.",
+          f"A walker walks in a tripod if most of {len(GAIT_SEEDS)} random starts match the tripod phases within "
+          "0.1 cycle. Reproduced if every walker evolved from scratch (with, without and mixed sensors) does; "
+          "partly if at least half do; otherwise not.", tuple(WALKERS.values()), tripod),
+    Claim("Removing the sensors of a reflexive walker severely degrades it", SECTION,
+          "removal of the sensors from a locomotion controller evolved with access to a sensory signal resulted in "
+          "severe degradation of performance, and rhythmical stepping was often abolished.",
+          f"Reproduced if every reflexive walker keeps at most {SEVERE:.0%} of its distance without sensors; partly "
+          "if some does or the mean share is that low; otherwise not.", (WALKERS["reflexive"],),
+          reflexive_walker_lesion),
+    Claim("A mixed walker steps faster and cleaner with its sensors, and still walks without (Fig. 13)", SECTION,
+          "With its sensors intact, this mixed controller exhibits a higher stepping frequency and cleaner phasing "
+          "than it does without its sensors. However, even without its sensors, the performance of this controller "
+          "is still quite good.",
+          "Three statements per mixed walker: higher step frequency with sensors; smaller mean phase spread (cleaner "
+          f"phasing) with sensors; without sensors at least {STILL_WALKS:.0%} of the distance. Reproduced if all "
+          "hold for every mixed walker; partly if two hold for some; otherwise not.", (WALKERS["mixed"],),
+          mixed_walker),
+    Claim("Modular controllers are adequate but generally not as good as those evolved from scratch", SECTION,
+          "Although adequate solutions were always found, their performance was generally not as good as those "
+          "locomotion controllers that were evolved from scratch.",
+          f"Adequate: at least {ADEQUATE:.0%} of the mean distance of the reflexive walkers evolved from scratch. "
+          "Reproduced if every modular walker is adequate and their mean re-scored error exceeds the from-scratch "
+          "walkers'; partly if one holds; otherwise not.", (MODULAR, WALKERS["reflexive"]), modular),
+]

@@ -1,0 +1,226 @@
+"""Section 4, Figs. 4-8: the GA search against random sampling and single operators."""
+from . import figures, measures
+from .claims import Claim, Finding, PARTLY, REPRODUCED, NOT, best_table, decide, number, spread_text, table
+
+SECTION = "4 An examination of the GA search"
+STANDARD, RANDOM, SELECTION, CROSSOVER = ("chemotaxis_standard", "chemotaxis_random", "chemotaxis_selection",
+                                          "chemotaxis_crossover")
+MUTATIONS = {"0.0002": "chemotaxis_mutation_0.0002", "0.008": "chemotaxis_mutation_0.008",
+             "0.08": "chemotaxis_mutation_0.08"}
+PLATEAU_BAND = (10_000, 40_000)
+PLATEAU_GENERATIONS = 5
+FINAL_AVERAGE = 3_000
+GOOD_BEST = 150
+SOLVED = 1_000          # a re-scored error at most this: the run found a solution
+RANDOM_AVERAGE = (50_000, 80_000)
+RANDOM_BEST = (700, 2_000)
+RESEMBLES = 0.3         # decades of RMS difference between two mean-error curves
+
+
+def mean_curve(study, experiment):
+    return measures.mean_curve([measures.column(r.log, "mean") for r in study.runs(experiment)])
+
+
+def curve_figure(study, experiment, name, title):
+    runs = [(f"seed {r.seed}", r.log) for r in study.runs(experiment)]
+    figures.fitness_figure(study.figure(name), title, runs)
+    return name
+
+
+def standard_plateaus(study):
+    rows, plateau_ok, final_ok = [], [], []
+    for r in study.runs(STANDARD):
+        means = measures.column(r.log, "mean")
+        in_band = sum(PLATEAU_BAND[0] <= m <= PLATEAU_BAND[1] for m in means)
+        final = sum(means[-5:]) / len(means[-5:])
+        plateau_ok.append(in_band >= PLATEAU_GENERATIONS)
+        final_ok.append(final <= FINAL_AVERAGE)
+        rows.append((r.name, number(means[0]), in_band, number(min(means)), number(final)))
+    numbers = table(["run", "average, generation 0", "generations with average in 10,000-40,000",
+                     "lowest average", "average, last 5 generations"], rows)
+    fig = curve_figure(study, STANDARD, "fig4_standard_ga.png", "Standard GA")
+    verdict = decide(all(plateau_ok) and all(final_ok), any(final_ok))
+    why = {REPRODUCED: "every run lingers near 20,000 and ends with its average near 1,000",
+           PARTLY: "some runs reach an average near 1,000, but not every run shows both plateaus",
+           NOT: "no run's population average came down to about 1,000"}[verdict]
+    return Finding(verdict, why + ".", numbers, [fig])
+
+
+def standard_best(study):
+    runs = study.runs(STANDARD)
+    rescored = [r.result["rescored"] for r in runs]
+    selected = [r.result["selected"] for r in runs]
+    verdict = decide(all(v <= GOOD_BEST for v in rescored),
+                     all(v <= GOOD_BEST for v in selected) or any(v <= GOOD_BEST for v in rescored))
+    why = {REPRODUCED: "every run's best stays within about 12 px on fresh draws too",
+           PARTLY: "the selected single draws reach about 100, but re-scored over fresh draws not every best does",
+           NOT: "no run's best came near an error of 100"}[verdict]
+    numbers = best_table(runs) + ["", f"Selected: {spread_text(selected)}; re-scored: {spread_text(rescored)}."]
+    return Finding(verdict, why + ".", numbers, ["fig4_standard_ga.png"])
+
+
+def random_sampling(study):
+    runs = study.runs(RANDOM)
+    averages = [sum(measures.column(r.log, "mean")) / len(r.log) for r in runs]
+    at = [min(15_000, r.log[-1]["trials"]) for r in runs]
+    best = [measures.value_at_trials(r.log, "best_ever", t) for r, t in zip(runs, at)]
+    average_ok = [RANDOM_AVERAGE[0] <= a <= RANDOM_AVERAGE[1] for a in averages]
+    best_ok = [RANDOM_BEST[0] <= b <= RANDOM_BEST[1] for b in best]
+    verdict = decide(all(average_ok) and all(best_ok), any(average_ok) or any(best_ok))
+    numbers = table(["run", "average over all groups", "samples", "best so far at that point"],
+                    [(r.name, number(a), t, number(b)) for r, a, t, b in zip(runs, averages, at, best)])
+    numbers += ["", "(The best so far is a single draw: the luckiest of many noisy evaluations.)"]
+    fig = curve_figure(study, RANDOM, "fig5_random_sampling.png", "Random sampling")
+    why = {REPRODUCED: "the space's average error and random sampling's best both match",
+           PARTLY: "one of the two numbers matches",
+           NOT: "neither the average nor the best matches"}[verdict]
+    return Finding(verdict, why + ".", numbers, [fig])
+
+
+def ga_beats_random(study):
+    random_runs = study.runs(RANDOM)
+    random_rescored = min(r.result["rescored"] for r in random_runs)
+    random_selected = min(r.result["selected"] for r in random_runs)
+    ga = study.runs(STANDARD)
+    rescored_ok = [r.result["rescored"] <= random_rescored / 10 for r in ga]
+    selected_ok = [r.result["selected"] <= random_selected / 10 for r in ga]
+    verdict = decide(all(rescored_ok), all(selected_ok) or any(rescored_ok))
+    rows = [(r.name, number(r.result["selected"]), number(random_selected / r.result["selected"]),
+             number(r.result["rescored"]), number(random_rescored / r.result["rescored"])) for r in ga]
+    numbers = table(["standard GA run", "best (selected)", "random's selected / GA's", "best re-scored",
+                     "random's re-scored / GA's"], rows)
+    numbers += ["", f"Random sampling's best: selected {number(random_selected)}, re-scored {number(random_rescored)}."]
+    why = {REPRODUCED: "every GA run's re-scored best is at least ten times better than random sampling's",
+           PARTLY: "the factor of ten holds for the selected draws or for some runs only",
+           NOT: "the GA's bests are less than ten times better than random sampling's"}[verdict]
+    return Finding(verdict, why + ".", numbers, ["fig4_standard_ga.png", "fig5_random_sampling.png"])
+
+
+def selection_only(study):
+    standard = mean_curve(study, STANDARD)
+    rows, quick, similar = [], [], []
+    standard_generations = min(r.result["generations"] for r in study.runs(STANDARD))
+    for r in study.runs(SELECTION):
+        means, bias = measures.column(r.log, "mean"), measures.column(r.log, "bias")
+        converged_at = next((g for g, b in enumerate(bias) if b >= 0.95), None)
+        distance = measures.log_curve_distance(means, standard[:len(means)])
+        quick.append(converged_at is not None and converged_at <= standard_generations / 2)
+        similar.append(distance <= RESEMBLES)
+        rows.append((r.name, converged_at if converged_at is not None else "never", r.result["stop_reason"],
+                     number(means[-1]), f"{distance:.2f}"))
+    numbers = table(["run", "generation with bias >= 0.95", "stop", "final average",
+                     "RMS distance to standard GA's average (decades, same generations)"], rows)
+    numbers += ["", f"The standard GA ran {standard_generations} generations."]
+    fig = curve_figure(study, SELECTION, "fig6_selection_only.png", "Selection only")
+    verdict = decide(all(quick) and all(similar), any(quick) or any(similar))
+    why = {REPRODUCED: "selection alone converges within half the standard GA's generations, along the GA's early curve",
+           PARTLY: "only one of quick convergence and resemblance to the GA's early curve holds",
+           NOT: "selection alone neither converged quickly nor followed the GA's early curve"}[verdict]
+    return Finding(verdict, why + ".", numbers, [fig])
+
+
+def crossover_success(study):
+    runs = study.runs(CROSSOVER)
+    solved = [r.result["rescored"] <= SOLVED for r in runs]
+    count = sum(solved)
+    verdict = REPRODUCED if 0 < count < len(runs) else PARTLY if count == len(runs) else NOT
+    numbers = best_table(runs) + ["", f"{count} of {len(runs)} runs solved the task (re-scored best <= {SOLVED:,})."]
+    fig = curve_figure(study, CROSSOVER, "fig7_crossover_only.png", "Crossover only")
+    why = {REPRODUCED: "crossover alone finds solutions in some runs and converges prematurely in others",
+           PARTLY: "every run found a solution, so no premature convergence was seen",
+           NOT: "no crossover-only run found a solution"}[verdict]
+    return Finding(verdict, why + ".", numbers, [fig])
+
+
+def crossover_most_similar(study):
+    standard = mean_curve(study, STANDARD)
+    modes = {"random sampling": RANDOM, "selection only": SELECTION, "crossover only": CROSSOVER}
+    modes.update({f"mutation only {rate}": e for rate, e in MUTATIONS.items()})
+    distances = {label: measures.log_curve_distance(mean_curve(study, e), standard)
+                 for label, e in modes.items() if study.runs(e)}
+    ranking = sorted(distances, key=distances.get)
+    place = ranking.index("crossover only")
+    verdict = REPRODUCED if place == 0 else PARTLY if place == 1 else NOT
+    numbers = table(["search", "RMS distance of its average curve to the standard GA's (decades)"],
+                    [(label, f"{distances[label]:.2f}") for label in ranking])
+    why = f"crossover only is the {['closest', 'second closest'][place] if place < 2 else f'number {place + 1}'} " \
+          f"of {len(ranking)} searches to the standard GA's curve"
+    return Finding(verdict, why + ".", numbers, ["fig7_crossover_only.png"])
+
+
+def mutation_rates(study):
+    curve = {rate: mean_curve(study, e) for rate, e in MUTATIONS.items()}
+    selection, random = mean_curve(study, SELECTION), mean_curve(study, RANDOM)
+    d = measures.log_curve_distance
+    low_like_selection = d(curve["0.0002"], selection) < d(curve["0.0002"], random)
+    high_like_random = d(curve["0.08"], random) < d(curve["0.08"], selection)
+    rescored = {rate: min(r.result["rescored"] for r in study.runs(e)) for rate, e in MUTATIONS.items()}
+    middle_effective = rescored["0.008"] <= SOLVED and rescored["0.008"] == min(rescored.values())
+    held = [low_like_selection, high_like_random, middle_effective]
+    verdict = REPRODUCED if all(held) else PARTLY if sum(held) >= 2 else NOT
+    rows = [(rate, f"{d(curve[rate], selection):.2f}", f"{d(curve[rate], random):.2f}", number(rescored[rate]))
+            for rate in MUTATIONS]
+    numbers = table(["mutation rate", "distance to selection only", "distance to random sampling",
+                     "best re-scored"], rows)
+    numbers += ["", f"0.0002 closer to selection only: {low_like_selection}; 0.08 closer to random sampling: "
+                    f"{high_like_random}; 0.008 solves (<= {SOLVED:,}) and is best of the three: {middle_effective}."]
+    runs = [(f"mu {rate}, seed {r.seed}", r.log) for rate, e in MUTATIONS.items() for r in study.runs(e)]
+    figures.fitness_figure(study.figure("fig8_mutation_only.png"), "Mutation only", runs)
+    why = f"{sum(held)} of the three statements hold"
+    return Finding(verdict, why + ".", numbers, ["fig8_mutation_only.png"])
+
+
+CLAIMS = [
+    Claim("Standard GA: the population average falls to a plateau near 20,000, then near 1,000", SECTION,
+          "all three plots are very similar, consisting of an initial drop that levels off near 20,000, followed by "
+          "a subsequent drop and leveling off near 1000 as the population begins to converge.",
+          f"Reproduced if every standard run spends at least {PLATEAU_GENERATIONS} generations with its average in "
+          f"10,000-40,000 and its average over the last 5 generations is at most {FINAL_AVERAGE:,}; partly if some "
+          "run meets the last condition; otherwise not.", (STANDARD,), standard_plateaus),
+    Claim("Standard GA: the best individual has an error of about 100 or less", SECTION,
+          "In all three cases, the best solution found had an error of approximately 100 or less, implying that, on "
+          "average, these agents are found within 10 pixels of the center of the food patch",
+          f"Reproduced if every run's best, re-scored over fresh draws, is at most {GOOD_BEST}; partly if every "
+          "selected (single-draw) best is, or some re-scored best is; otherwise not.", (STANDARD,), standard_best),
+    Claim("Random sampling: average about 65,000; best slightly over 1,000 after some 15,000 samples", SECTION,
+          "The performance of the best individual found so far does improve with time, eventually reaching a value "
+          "of slightly more than 1000 after some 15,000 samples have been taken ... the average solution appears to "
+          "have a performance of approximately 65,000",
+          "Reproduced if the average error over all groups lies in 50,000-80,000 and the best so far after 15,000 "
+          "samples (or at the end, if fewer were drawn) lies in 700-2,000; partly if one holds; otherwise not.",
+          (RANDOM,), random_sampling),
+    Claim("The GA's solutions are more than an order of magnitude better than random sampling's", SECTION,
+          "the performance of this solution is still more than an order of magnitude worse than the solutions "
+          "found by the GA.",
+          "Reproduced if every standard run's re-scored best is at most 1/10 of random sampling's re-scored best; "
+          "partly if that holds for the selected single draws, or for some runs; otherwise not.",
+          (STANDARD, RANDOM), ga_beats_random),
+    Claim("Selection only converges quickly, like the GA's initial portion", SECTION,
+          "Since no new individuals are being generated after the initially random population, selection quickly "
+          "converges. Interestingly, the shape of the average population performance curve for a selection-only "
+          "search is very similar to the initial portion of the average population performance curve for the "
+          "standard GA",
+          "Reproduced if selection only reaches a bias of 0.95 within half the standard GA's generations and its "
+          f"average curve is within {RESEMBLES} decades (RMS) of the standard GA's over the same generations; "
+          "partly if one holds; otherwise not.", (SELECTION, STANDARD), selection_only),
+    Claim("Crossover only: two of three runs succeed", SECTION,
+          "Two of three runs evolved solutions, whereas the third prematurely converged to a nonsolution (Figure 7).",
+          f"A run succeeds if its re-scored best is at most {SOLVED:,}. Reproduced if some but not all runs succeed; "
+          "partly if all do; not if none does.", (CROSSOVER,), crossover_success),
+    Claim("Crossover only is the most similar to the standard GA", SECTION,
+          "Of all the experiments described in this section, these are the most similar to the average population "
+          "performance and best individual performance curves exhibited by the standard GA",
+          "Distance: RMS difference, in decades, of the runs' geometric-mean average-error curves (a run that "
+          "stopped early keeps its last value). Reproduced if crossover only is the closest search to the standard "
+          "GA; partly if second closest; otherwise not.", (CROSSOVER, STANDARD), crossover_most_similar),
+    Claim("Mutation only: 0.0002 behaves like selection only, 0.08 like random sampling, 0.008 searches well",
+          SECTION,
+          "When the default mutation rate for GAucsd is used (... 0.0002 per bit), mutation is indeed a very poor "
+          "search mechanism. Its performance is very similar to that seen using only selection ... using a much "
+          "larger mutation rate (0.08) results in behavior that is similar to simple random sampling ... an "
+          "intermediate mutation rate (0.008) produces a very effective search.",
+          "Three statements: 0.0002's average curve is closer to selection only's than to random sampling's; "
+          f"0.08's is closer to random sampling's; 0.008's re-scored best is at most {SOLVED:,} and the lowest of "
+          "the three. Reproduced if all three hold; partly if two; otherwise not.",
+          tuple(MUTATIONS.values()) + (SELECTION, RANDOM), mutation_rates),
+]

@@ -1,0 +1,88 @@
+"""docs/REPRODUCTION*.md: each claim with the paper's words, the rule, our numbers, figures and the verdict."""
+import os
+import tempfile
+from collections import Counter
+from pathlib import Path
+
+from . import plan
+from .claims import NOT_RUN, number, table
+
+SCALE_TEXT = {
+    "quick": "**Quick scale**: budgets far below the paper's (see the table), a smoke test of the whole "
+             "pipeline and a first look at the trends; verdicts at this scale say little about the paper.",
+    "paper": "**Paper scale**: the Appendix budgets and the paper's run counts.",
+    "smoke": "**Smoke scale**: one tiny run per experiment, a check of the pipeline only; its verdicts mean nothing.",
+}
+
+
+def write_atomically(path, text):
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, temporary = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
+    with os.fdopen(fd, "w") as f:
+        f.write(text)
+        f.flush()
+        os.fsync(f.fileno())
+    os.chmod(temporary, 0o644)
+    os.replace(temporary, path)
+
+
+def budget_lines(scale):
+    rows = []
+    for family, b in plan.BUDGETS[scale].items():
+        keep = "Appendix"
+        rows.append((family, b.population_size or keep, b.total_trials or keep, b.mutation_rate or "config's",
+                     b.rescore_draws or "config's (100)"))
+    return table(["task", "population", "trials per run", "mutation rate", "re-scoring draws"], rows)
+
+
+def run_lines(study):
+    rows = []
+    for e in plan.EXPERIMENTS:
+        runs = study.runs(e.name)
+        for r in runs:
+            res = r.result
+            rows.append((r.name, number(res["selected"]), f"{number(res['rescored'])} ± {number(res['rescored_std'])}",
+                         res["generations"], res["trials"], f"{res['seconds']:.0f}"))
+    return table(["run", "best (selected draw)", "best re-scored (± sd)", "generations", "trials", "seconds"], rows)
+
+
+def missing_lines(study):
+    lines = []
+    for e in plan.EXPERIMENTS:
+        have, want = len(study.runs(e.name)), study.planned[e.name]
+        if have < want:
+            lines.append(f"- {e.name}: {have} of {want} runs finished at this scale ({e.config}).")
+    return lines or ["Every planned run finished."]
+
+
+def render(study, assessed, commit, command, wall_seconds):
+    scale = study.scale
+    out = [f"# Reproduction of Beer & Gallagher (1992): {scale} scale", "",
+           f"Written by `{command}` from evodyn commit {commit}; do not edit by hand, re-run the command.", "",
+           SCALE_TEXT[scale], "",
+           "Errors are the tasks' mean errors (lower is better): chemotaxis, the squared final distance to the patch "
+           "centre in px^2; locomotion, (max speed x duration - distance)^2. Every run reports two bests: the "
+           "*selected* one is the single noisy draw that made that genome the best of its population (it flatters "
+           "itself); the *re-scored* one is that genome's mean over fresh draws (random neuron states and starts). "
+           "Verdicts are computed from the numbers by the stated rules.", ""]
+    counts = Counter(f.verdict for _, f in assessed)
+    out += ["## Summary", "", ", ".join(f"{v}: {n}" for v, n in counts.items()) + ".", ""]
+    out += table(["#", "claim", "verdict"], [(k + 1, c.title, f.verdict) for k, (c, f) in enumerate(assessed)])
+    out += ["", "## Budgets and runs", ""] + budget_lines(scale)
+    out += ["", f"Runs: seeds 1..n per experiment; run folders under experiments/runs/{scale}/. "
+                f"This invocation took {wall_seconds:.0f} s of wall time (runs reused from earlier invocations "
+                "cost nothing here; each run's own time is in the table).", ""]
+    out += run_lines(study) + ["", "Not run (or not finished) at this scale:", ""] + missing_lines(study)
+    section = None
+    for k, (claim, finding) in enumerate(assessed):
+        if claim.section != section:
+            section = claim.section
+            out += ["", f"## Section {section}"]
+        out += ["", f"### {k + 1}. {claim.title}", "", f"> {claim.quote}", "", f"**Rule.** {claim.rule}", ""]
+        if finding.verdict != NOT_RUN:
+            out += ["**Measured.**", ""] + finding.numbers + [""]
+            out += [f"![{name}](figures/{scale}/{name})" for name in finding.figures]
+            out += [""] if finding.figures else []
+        out += [f"**Verdict: {finding.verdict}.** {finding.why}"]
+    return "\n".join(out) + "\n"

@@ -1,0 +1,140 @@
+"""Calling evodyn, and bringing each planned run folder up to date: reuse, resume or start."""
+import concurrent.futures
+import json
+import os
+import shutil
+import subprocess
+import time
+from pathlib import Path
+
+
+class EvodynError(RuntimeError):
+    pass
+
+
+class Evodyn:
+    """The evodyn CLI, run from the repository root so that repo paths in configs resolve."""
+
+    def __init__(self, binary, repo):
+        self.binary = str(Path(binary).resolve())
+        self.repo = Path(repo)
+        if not os.access(self.binary, os.X_OK):
+            raise EvodynError(f"--evodyn {binary}: not an executable (build it with cmake --build)")
+
+    def __call__(self, *args, log=None):
+        command = [self.binary, *map(str, args)]
+        done = subprocess.run(command, cwd=self.repo, capture_output=True, text=True)
+        if log is not None:
+            Path(log).write_text(done.stdout + done.stderr)
+        if done.returncode != 0:
+            last = (done.stderr.strip() or done.stdout.strip()).splitlines()
+            raise EvodynError(f"evodyn {' '.join(map(str, args[:2]))} failed: {last[-1] if last else done.returncode}")
+        return done.stdout
+
+    def json(self, *args):
+        return json.loads(self(*args, "--json"))
+
+
+def flat_config(info):
+    """`evodyn info --json` regrouped into the flat dotted keys a checkpoint stores."""
+    flat = {"task.name": info["task"]}
+    for section, keys in info.items():
+        if isinstance(keys, dict):
+            prefix = "task" if section == "task_settings" else section
+            flat.update({f"{prefix}.{k}": v for k, v in keys.items()})
+    return flat
+
+
+def comparable(config):
+    # run.threads never changes a result.
+    return {k: v for k, v in config.items() if k != "run.threads"}
+
+
+class RunFolders:
+    def __init__(self, evodyn, runs_dir, threads):
+        self.evodyn = evodyn
+        self.runs_dir = Path(runs_dir)
+        self.threads = threads
+
+    def folder(self, spec):
+        return self.runs_dir / spec.name
+
+    def options(self, spec):
+        sets = [a for assignment in spec.assignments for a in ("--set", assignment)]
+        return ["--config", spec.experiment.config, "--seed", spec.seed, *sets]
+
+    def wanted_config(self, spec):
+        return comparable(flat_config(self.evodyn.json("info", *self.options(spec))))
+
+    def state(self, spec):
+        """finished, unfinished or absent, for a folder whose config matches; stale otherwise."""
+        checkpoint = self.folder(spec) / "checkpoint.json"
+        if not checkpoint.exists():
+            return "absent"
+        try:
+            saved = json.loads(checkpoint.read_text())
+        except (OSError, json.JSONDecodeError):
+            return "stale"
+        if comparable(saved.get("config", {})) != self.wanted_config(spec):
+            return "stale"
+        finished = saved.get("finished") and (self.folder(spec) / "result.json").exists()
+        return "finished" if finished else "unfinished"
+
+    def bring_up_to_date(self, spec):
+        """Returns what was done: reused, resumed or started."""
+        folder = self.folder(spec)
+        log = self.runs_dir / f"{spec.name}.log"
+        state = self.state(spec)
+        if state == "finished":
+            return "reused"
+        if state == "unfinished":
+            self.evodyn("evolve", "--resume", folder, "--threads", self.threads, "--quiet", log=log)
+            return "resumed"
+        if state == "stale":
+            # A run of another config is kept beside, never silently overwritten.
+            aside = folder.with_name(folder.name + ".superseded")
+            shutil.rmtree(aside, ignore_errors=True)
+            folder.rename(aside)
+        self.runs_dir.mkdir(parents=True, exist_ok=True)
+        self.evodyn("evolve", *self.options(spec), "--out", folder, "--threads", self.threads, "--quiet", log=log)
+        return "started"
+
+
+def run_all(folders, specs, jobs, say):
+    """Runs the specs, `jobs` at a time; a run that needs another run's result waits for it."""
+    needs = {s.name: {d.name for d in specs if s.experiment.leg_controller_from == d.experiment.name} for s in specs}
+    done, failed, pending = set(), {}, list(specs)
+    total, counter = len(specs), 0
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        running = {}
+        while pending or running:
+            for spec in list(pending):
+                if len(running) >= jobs:
+                    break
+                blockers = needs[spec.name] - done
+                if blockers & set(failed):
+                    failed[spec.name] = "needs a failed run"
+                    pending.remove(spec)
+                elif not blockers:
+                    pending.remove(spec)
+                    running[pool.submit(timed, folders.bring_up_to_date, spec)] = spec
+            if not running:
+                break
+            finished, _ = concurrent.futures.wait(running, return_when=concurrent.futures.FIRST_COMPLETED)
+            for future in finished:
+                spec = running.pop(future)
+                counter += 1
+                try:
+                    what, seconds = future.result()
+                    done.add(spec.name)
+                    say(f"[{counter}/{total}] {spec.name}: {what} ({seconds:.0f} s)")
+                except EvodynError as e:
+                    failed[spec.name] = str(e)
+                    say(f"[{counter}/{total}] {spec.name}: FAILED: {e}")
+    return failed
+
+
+def timed(function, *args):
+    start = time.monotonic()
+    result = function(*args)
+    return result, time.monotonic() - start
