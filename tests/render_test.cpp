@@ -197,6 +197,38 @@ TEST_F(RenderTest, LabelIsDrawnIntoTheFrame) {
   EXPECT_EQ(changed_elsewhere, 0);
 }
 
+TEST(SceneDecor, GridSpacingIsARoundNumberNearAThirdOfTheSmallerHalfSize) {
+  EXPECT_DOUBLE_EQ(grid_spacing(400, 60), 20.0);
+  EXPECT_DOUBLE_EQ(grid_spacing(217.5, 217.5), 50.0);
+  EXPECT_DOUBLE_EQ(grid_spacing(10, 10), 2.0);
+  EXPECT_DOUBLE_EQ(grid_spacing(3, 30), 1.0);
+}
+
+TEST_F(RenderTest, FloorGridAndPathAreDrawnOnlyWhenAsked) {
+  RenderSettings plain_settings = small();
+  plain_settings.floor_grid = false;
+  OffscreenRenderer plain(model_.get(), plain_settings);
+  OffscreenRenderer gridded(model_.get(), small());
+  SceneCamera camera(model_.get(), fixed());
+  RgbImage without, with, with_path;
+  place(0, 0);
+  plain.render(model_.get(), data_.get(), camera, "", without);
+  gridded.render(model_.get(), data_.get(), camera, "", with);
+  int darker_floor = 0;  // the bottom third shows only floor
+  for (int y = 2 * with.height / 3; y < with.height; ++y)
+    for (int x = 0; x < with.width * 3; ++x) darker_floor += with.row(y)[x] + 20 < without.row(y)[x];
+  EXPECT_GT(darker_floor, 100) << "grid lines are drawn darker than the floor";
+  const std::vector<WorldPoint> path = {{-3, -1, 0.05}, {3, -1, 0.05}};
+  plain.render(model_.get(), data_.get(), camera, "", with_path, path, 0.05);
+  int orange = 0;
+  for (int y = 0; y < with_path.height; ++y)
+    for (int x = 0; x < with_path.width; ++x) {
+      const std::uint8_t* p = with_path.row(y) + x * 3;
+      orange += p[0] > 150 && p[1] > 50 && p[1] < 150 && p[2] < 80;
+    }
+  EXPECT_GT(orange, 40);
+}
+
 TEST(PngFile, RoundTripsPixelsExactly) {
   RgbImage image(7, 5);
   for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = static_cast<std::uint8_t>(i * 37 % 256);

@@ -13,14 +13,15 @@ bool world_draws_an_arena(const mjModel* model) {
 
 }  // namespace
 
+int first_body_under_world(const mjModel* model) {
+  for (int b = 1; b < model->nbody; ++b)
+    if (model->body_parentid[b] == 0) return b;
+  return -1;
+}
+
 int tracked_body(const mjModel* model, const CameraSettings& settings) {
   if (settings.track == "world") return -1;
-  if (settings.track.empty()) {
-    if (world_draws_an_arena(model)) return -1;
-    for (int b = 1; b < model->nbody; ++b)
-      if (model->body_parentid[b] == 0) return b;
-    return -1;
-  }
+  if (settings.track.empty()) return world_draws_an_arena(model) ? -1 : first_body_under_world(model);
   const int id = mj_name2id(model, mjOBJ_BODY, settings.track.c_str());
   if (id < 0) throw Error("--track " + settings.track + ": the model has no body of that name");
   return id;

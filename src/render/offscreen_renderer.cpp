@@ -79,11 +79,13 @@ OffscreenRenderer::~OffscreenRenderer() {
 }
 
 void OffscreenRenderer::render(const mjModel* model, const mjData* data, SceneCamera& camera, const std::string& label,
-                               RgbImage& frame) {
+                               RgbImage& frame, std::span<const WorldPoint> path, double path_width) {
   make_current(gl_context_, window_buffer_, settings_.width, settings_.height);
   const mjrRect viewport{0, 0, settings_.width, settings_.height};
   // mjv_updateScene takes a mutable mjData for historical reasons; it only reads the state.
   mjv_updateScene(model, const_cast<mjData*>(data), &options_, &perturb_, &camera.aim(data), mjCAT_ALL, &scene_);
+  if (settings_.floor_grid) add_floor_grid(model, data, &scene_);
+  add_path(path, path_width, &scene_);
   mjr_render(viewport, &scene_, &context_);
   if (!label.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, label.c_str(), nullptr, &context_);
   mjr_readPixels(bottom_up_.data(), nullptr, viewport, &context_);

@@ -18,14 +18,20 @@ class TimeSpan : public StepObserver {
     if (!seen_) first_ = time;
     seen_ = true;
     last_ = time;
+    ++steps_;
   }
   bool seen() const { return seen_; }
+  long steps() const { return steps_; }
   double length() const { return last_ - first_; }
 
  private:
   bool seen_ = false;
   double first_ = 0.0, last_ = 0.0;
+  long steps_ = 0;
 };
+
+// Enough points for a smooth line; more would only cost geoms.
+constexpr long kMaxTrailPoints = 500;
 
 // Film frames to keep for the strip: `count` indices spread evenly over [0, frames).
 std::vector<int> filmstrip_indices(int frames, int count) {
@@ -40,9 +46,11 @@ std::vector<int> filmstrip_indices(int frames, int count) {
 class FrameRecorder : public StepObserver {
  public:
   FrameRecorder(const RenderSettings& render, const CameraSettings& camera, const FilmSettings& film, int frames,
-                const std::filesystem::path& out)
+                long steps, const std::filesystem::path& out)
       : render_(render), camera_settings_(camera), film_(film), frames_(frames), out_(out),
-        strip_indices_(filmstrip_indices(frames, film.filmstrip_frames)) {
+        strip_indices_(filmstrip_indices(frames, film.filmstrip_frames)),
+        trail_stride_((steps + kMaxTrailPoints - 1) / kMaxTrailPoints) {
+    if (film.trail) trail_.reserve(static_cast<std::size_t>(steps / trail_stride_ + 2));
     if (film.video) {
       if (const auto ffmpeg = find_ffmpeg())
         video_ = std::make_unique<VideoWriter>(*ffmpeg, out / "video.mp4", render.width, render.height, film.fps);
@@ -58,8 +66,13 @@ class FrameRecorder : public StepObserver {
     if (!renderer_) {
       renderer_ = std::make_unique<OffscreenRenderer>(model, render_);
       camera_.emplace(model, camera_settings_);
+      subject_ = camera_->body() >= 0 ? camera_->body() : first_body_under_world(model);
+      // Thin against the whole scene: ~2 px across a 5 px chemotaxis agent, ~0.2 under the 30-unit walker.
+      trail_width_ = 0.002 * model->stat.extent;
       start_ = time;
     }
+    const bool keep = film_.trail && subject_ >= 0 && step_++ % trail_stride_ == 0;
+    if (keep) trail_.push_back(position_of_subject(data));
     bool drawn = false;
     const double interval = film_.speed / film_.fps;
     // The tolerance absorbs rounding in the task's accumulated time.
@@ -96,7 +109,19 @@ class FrameRecorder : public StepObserver {
       std::snprintf(text, sizeof text, "t = %.1f", elapsed);
       label_ = text;
     }
-    renderer_->render(model, data, *camera_, label_, frame_);
+    if (!film_.trail || subject_ < 0) {
+      renderer_->render(model, data, *camera_, label_, frame_);
+      return;
+    }
+    // The line runs up to the body's present position (capacity was reserved for it).
+    trail_.push_back(position_of_subject(data));
+    renderer_->render(model, data, *camera_, label_, frame_, trail_, trail_width_);
+    trail_.pop_back();
+  }
+
+  WorldPoint position_of_subject(const mjData* data) const {
+    const mjtNum* p = data->subtree_com + 3 * subject_;
+    return {p[0], p[1], p[2]};
   }
 
   void emit(int index) {
@@ -121,6 +146,11 @@ class FrameRecorder : public StepObserver {
   std::unique_ptr<OffscreenRenderer> renderer_;
   std::unique_ptr<VideoWriter> video_;
   std::optional<SceneCamera> camera_;
+  long trail_stride_;
+  int subject_ = -1;
+  long step_ = 0;
+  double trail_width_ = 0.0;
+  std::vector<WorldPoint> trail_;
   double start_ = 0.0;
   int next_ = 0;
   RgbImage frame_;
@@ -148,7 +178,7 @@ FilmSummary render_episode(Task& task, std::span<const double> params, std::uint
   const int frames = static_cast<int>(std::floor(length / interval + 1e-6)) + 1;
 
   std::filesystem::create_directories(out);
-  FrameRecorder recorder(render, camera, film, frames, out);
+  FrameRecorder recorder(render, camera, film, frames, span.steps(), out);
   Rng rng(seed);
   task.play(params, rng, trial, recorder);
   return recorder.finish();

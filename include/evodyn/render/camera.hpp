@@ -18,6 +18,8 @@ struct CameraSettings {
   std::optional<double> elevation;   // degrees, negative looks down; default -45 following, -90 fixed
 };
 
+// The first body whose parent is the world (the agent, the torso), or -1.
+int first_body_under_world(const mjModel* model);
 // The body the settings follow, or -1 for a fixed camera; throws Error for an unknown name.
 int tracked_body(const mjModel* model, const CameraSettings& settings);
 

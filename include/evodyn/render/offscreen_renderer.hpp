@@ -16,6 +16,7 @@
 #include "evodyn/mujoco_model.hpp"
 #include "evodyn/render/camera.hpp"
 #include "evodyn/render/image.hpp"
+#include "evodyn/render/scene_decor.hpp"
 
 namespace evodyn {
 
@@ -29,6 +30,7 @@ struct RenderSettings {
   bool reflections = false;
   bool skybox = false;
   int multisamples = 4;  // anti-aliasing samples per pixel (MuJoCo's default); 0 = none
+  bool floor_grid = true;
 };
 
 class OffscreenRenderer {
@@ -41,9 +43,10 @@ class OffscreenRenderer {
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
   // Draws the state into `frame` (resized once to width x height); `label`, if
-  // not empty, is written in the top-left corner.
+  // not empty, is written in the top-left corner; `path`, if not empty, is drawn
+  // as a line `path_width` thick.
   void render(const mjModel* model, const mjData* data, SceneCamera& camera, const std::string& label,
-              RgbImage& frame);
+              RgbImage& frame, std::span<const WorldPoint> path = {}, double path_width = 0.0);
 
   // Pixel (x right, y down, pixel centres at .5) where a world point appears in
   // the last rendered frame.

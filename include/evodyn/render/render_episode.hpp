@@ -19,10 +19,11 @@ struct FilmSettings {
   double fps = 30.0;
   double speed = 1.0;       // simulated time units per second of video
   double duration = 0.0;    // simulated time to film; 0 = the whole trial
-  int frames_every = 1;     // write every Nth frame as PNG; 0 = no PNG frames
+  int frames_every = 10;    // write every Nth frame as PNG (a full trial at every frame is thousands); 0 = none
   bool video = true;        // MP4 when ffmpeg is on PATH
   int filmstrip_frames = 8; // 0 = no filmstrip
   bool time_label = true;   // "t = 12.3" in each frame's corner
+  bool trail = true;        // the path of the filmed body so far (the tracked one, else the first under the world)
 };
 
 struct FilmSummary {
