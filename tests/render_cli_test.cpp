@@ -160,7 +160,7 @@ TEST(RenderCliHelp, ListsEveryOption) {
   for (const char* option : {"--genome", "--model", "--out", "--width", "--height", "--fps", "--speed", "--duration",
                              "--trial", "--seed", "--camera-distance", "--azimuth", "--elevation", "--track",
                              "--no-video", "--frames-every", "--filmstrip-frames", "--render-threads", "--lesion",
-                             "--multisamples", "--shadows"})
+                             "--multisamples", "--shadows", "--no-trail", "--no-grid", "--no-label"})
     EXPECT_NE(run.output.find(option), std::string::npos) << option;
 }
 

@@ -15,7 +15,7 @@ CommandRegistrar registrar{"render", "Film a saved genome off-screen: PNG frames
     std::vector<std::string> assignments;
     int trial = 0;
     std::uint64_t seed = 1;
-    bool lesion = false, no_video = false, no_label = false;
+    bool lesion = false, no_video = false, no_label = false, no_trail = false, no_grid = false;
     RenderSettings render;
     CameraSettings camera;
     FilmSettings film;
@@ -39,6 +39,8 @@ CommandRegistrar registrar{"render", "Film a saved genome off-screen: PNG frames
       ->capture_default_str();
   app.add_flag("--no-video", o->no_video, "Do not encode video.mp4");
   app.add_flag("--no-label", o->no_label, "Leave the time label out of the frames");
+  app.add_flag("--no-trail", o->no_trail, "Do not draw the path the filmed body has travelled");
+  app.add_flag("--no-grid", o->no_grid, "Do not draw grid lines on the floor");
   app.add_option("--track", o->camera.track,
                  "Body the camera follows, or 'world' for a fixed camera (default: the first body under the world, "
                  "or a fixed overhead view when the world draws an arena)");
@@ -66,6 +68,8 @@ CommandRegistrar registrar{"render", "Film a saved genome off-screen: PNG frames
     }
     o->film.video = !o->no_video;
     o->film.time_label = !o->no_label;
+    o->film.trail = !o->no_trail;
+    o->render.floor_grid = !o->no_grid;
     const auto task = make_task(genome.config);
     const FilmSummary s =
         render_episode(*task, genome.parameters, o->seed, o->trial, o->render, o->camera, o->film, o->out);
