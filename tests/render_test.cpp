@@ -131,6 +131,20 @@ TEST_F(RenderTest, BodyAppearsWhereTheCameraProjectsIt) {
   EXPECT_LT(red_centroid(frame).y, low_y - 10);
 }
 
+TEST_F(RenderTest, StaleDerivedPositionsAreRecomputedFromQpos) {
+  OffscreenRenderer renderer(model_.get(), small());
+  SceneCamera camera(model_.get(), fixed());
+  RgbImage frame;
+  data_->qpos[0] = 1.0;  // as a task shows its state right after a reset: no mj_forward yet
+  renderer.render(model_.get(), data_.get(), camera, "", frame);
+  const Centroid seen = red_centroid(frame);
+  mj_forward(model_.get(), data_.get());
+  const auto expected = renderer.project(data_->xpos + 3);
+  ASSERT_GT(seen.count, 20);
+  EXPECT_NEAR(seen.x, expected[0], 3.0);
+  EXPECT_NEAR(seen.y, expected[1], 3.0);
+}
+
 TEST_F(RenderTest, FramesLargerThanTheModelsOffscreenBufferAreWhole) {
   RenderSettings large;
   large.width = 320;

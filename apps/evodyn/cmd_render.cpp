@@ -47,7 +47,7 @@ CommandRegistrar registrar{"render", "Film a saved genome off-screen: PNG frames
   app.add_option("--camera-distance", o->camera.distance, "Camera distance (default: from the model's extent)");
   app.add_option("--azimuth", o->camera.azimuth, "Camera azimuth in degrees (default 90: +x to the right)");
   app.add_option("--elevation", o->camera.elevation,
-                 "Camera elevation in degrees, negative looks down (default -45 following, -90 fixed)");
+                 "Camera elevation in degrees, negative looks down (default -55 following, -90 fixed)");
   app.add_flag("--shadows", o->render.shadows, "Render shadows (about 3x slower)");
   app.add_flag("--reflections", o->render.reflections, "Render reflections");
   app.add_flag("--skybox", o->render.skybox, "Render the model's skybox");

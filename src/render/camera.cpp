@@ -37,7 +37,7 @@ SceneCamera::SceneCamera(const mjModel* model, const CameraSettings& settings)
   // surroundings, 0.65x fits an arena seen from straight above (45 degree field of view).
   camera_.distance = settings.distance.value_or((following ? 1.5 : 0.65) * model->stat.extent);
   camera_.azimuth = settings.azimuth.value_or(90.0);
-  camera_.elevation = settings.elevation.value_or(following ? -45.0 : -90.0);
+  camera_.elevation = settings.elevation.value_or(following ? -55.0 : -90.0);
 }
 
 mjvCamera& SceneCamera::aim(const mjData* data) {

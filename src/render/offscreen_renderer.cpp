@@ -31,8 +31,15 @@ float dot3(const float a[3], const float b[3]) { return a[0] * b[0] + a[1] * b[1
 
 }  // namespace
 
+void copy_with_positions(const mjModel* model, const mjData* from, mjData* to) {
+  mj_copyData(to, model, from);
+  mj_kinematics(model, to);
+  mj_comPos(model, to);
+  mj_camlight(model, to);
+}
+
 OffscreenRenderer::OffscreenRenderer(const mjModel* model, const RenderSettings& settings)
-    : settings_(settings), layout_(copy_model(model)) {
+    : settings_(settings), layout_(copy_model(model)), view_(make_data(model)) {
   if (settings.width < 16 || settings.height < 16 || settings.width > 8192 || settings.height > 8192)
     throw Error("render: width and height must be in [16, 8192], got " + std::to_string(settings.width) + "x" +
                 std::to_string(settings.height));
@@ -82,9 +89,9 @@ void OffscreenRenderer::render(const mjModel* model, const mjData* data, SceneCa
                                RgbImage& frame, std::span<const WorldPoint> path, double path_width) {
   make_current(gl_context_, window_buffer_, settings_.width, settings_.height);
   const mjrRect viewport{0, 0, settings_.width, settings_.height};
-  // mjv_updateScene takes a mutable mjData for historical reasons; it only reads the state.
-  mjv_updateScene(model, const_cast<mjData*>(data), &options_, &perturb_, &camera.aim(data), mjCAT_ALL, &scene_);
-  if (settings_.floor_grid) add_floor_grid(model, data, &scene_);
+  copy_with_positions(model, data, view_.get());
+  mjv_updateScene(model, view_.get(), &options_, &perturb_, &camera.aim(view_.get()), mjCAT_ALL, &scene_);
+  if (settings_.floor_grid) add_floor_grid(model, view_.get(), &scene_);
   add_path(path, path_width, &scene_);
   mjr_render(viewport, &scene_, &context_);
   if (!label.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, label.c_str(), nullptr, &context_);

@@ -66,13 +66,14 @@ class FrameRecorder : public StepObserver {
     if (!renderer_) {
       renderer_ = std::make_unique<OffscreenRenderer>(model, render_);
       camera_.emplace(model, camera_settings_);
+      positions_ = make_data(model);
       subject_ = camera_->body() >= 0 ? camera_->body() : first_body_under_world(model);
       // Thin against the whole scene: ~2 px across a 5 px chemotaxis agent, ~0.2 under the 30-unit walker.
       trail_width_ = 0.002 * model->stat.extent;
       start_ = time;
     }
     const bool keep = film_.trail && subject_ >= 0 && step_++ % trail_stride_ == 0;
-    if (keep) trail_.push_back(position_of_subject(data));
+    if (keep) trail_.push_back(position_of_subject(model, data));
     bool drawn = false;
     const double interval = film_.speed / film_.fps;
     // The tolerance absorbs rounding in the task's accumulated time.
@@ -114,13 +115,14 @@ class FrameRecorder : public StepObserver {
       return;
     }
     // The line runs up to the body's present position (capacity was reserved for it).
-    trail_.push_back(position_of_subject(data));
+    trail_.push_back(position_of_subject(model, data));
     renderer_->render(model, data, *camera_, label_, frame_, trail_, trail_width_);
     trail_.pop_back();
   }
 
-  WorldPoint position_of_subject(const mjData* data) const {
-    const mjtNum* p = data->subtree_com + 3 * subject_;
+  WorldPoint position_of_subject(const mjModel* model, const mjData* data) {
+    copy_with_positions(model, data, positions_.get());
+    const mjtNum* p = positions_->subtree_com + 3 * subject_;
     return {p[0], p[1], p[2]};
   }
 
@@ -151,6 +153,7 @@ class FrameRecorder : public StepObserver {
   long step_ = 0;
   double trail_width_ = 0.0;
   std::vector<WorldPoint> trail_;
+  DataPtr positions_;  // scratch for the subject's current position
   double start_ = 0.0;
   int next_ = 0;
   RgbImage frame_;

@@ -15,7 +15,7 @@ struct CameraSettings {
   std::string track;                 // body name, "world" (fixed camera), or "" (the choice above)
   std::optional<double> distance;    // default: 1.5 x the model's extent when following, 0.65 x when fixed
   std::optional<double> azimuth;     // degrees about +z; default 90: looking along +y, +x runs to the right
-  std::optional<double> elevation;   // degrees, negative looks down; default -45 following, -90 fixed
+  std::optional<double> elevation;   // degrees, negative looks down; default -55 following, -90 fixed
 };
 
 // The first body whose parent is the world (the agent, the torso), or -1.
@@ -27,7 +27,8 @@ class SceneCamera {
  public:
   SceneCamera(const mjModel* model, const CameraSettings& settings);
   // The camera for this state: a free camera whose look-at point is the tracked
-  // body's subtree centre of mass (mj_step and mj_forward compute it). MuJoCo's
+  // body's subtree centre of mass (give it a state whose positions are current:
+  // see copy_with_positions). MuJoCo's
   // own tracking camera is not used because it eases towards the body, so the
   // image would depend on the history of frames rather than on the state.
   mjvCamera& aim(const mjData* data);

@@ -33,6 +33,13 @@ struct RenderSettings {
   bool floor_grid = true;
 };
 
+// Copies `from` into `to` and recomputes body, centre-of-mass, camera and light
+// positions from qpos. A task may show a state whose derived positions are stale:
+// right after a reset, before any step, lights sit at the origin (an unlit frame)
+// and subtree centres at zero; after mj_step, bodies lag qpos by a step. The copy
+// shows exactly the configuration qpos holds, without touching the task's data.
+void copy_with_positions(const mjModel* model, const mjData* from, mjData* to);
+
 class OffscreenRenderer {
  public:
   // `model` gives sizes, meshes and textures; the frames may be drawn from any
@@ -58,6 +65,7 @@ class OffscreenRenderer {
  private:
   RenderSettings settings_;
   ModelPtr layout_;  // copy with the offscreen buffer sized to the frame
+  DataPtr view_;     // the state being drawn, with its positions recomputed (see render)
   void* gl_context_ = nullptr;
   std::vector<unsigned char> window_buffer_;  // OSMesa's own framebuffer (unused: MuJoCo draws offscreen)
   std::vector<unsigned char> bottom_up_;      // readPixels output before the row flip
