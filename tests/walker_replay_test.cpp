@@ -1,0 +1,63 @@
+// `evodyn replay` on leg and walker genomes: the trace CSV has one row per step and
+// the columns the README promises, and the summary matches the trace.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "evodyn/atomic_file.hpp"
+#include "evodyn/genome_file.hpp"
+#include "evodyn/task.hpp"
+
+namespace evodyn {
+namespace {
+
+std::filesystem::path write_genome(const std::string& task_name, const std::filesystem::path& dir) {
+  Config config = Config::defaults(task_name);
+  config.set("task.duration", 20.0);
+  auto task = make_task(config);
+  Rng rng(5);
+  std::vector<double> params;
+  const KindRanges ranges;
+  for (const auto& p : task->parameters()) params.push_back(rng.uniform(ranges.of(p.kind).lo, ranges.of(p.kind).hi));
+  const std::size_t bits = make_encoding(config, *task).bit_count();
+  const auto path = dir / (task_name + ".json");
+  write_file_atomically(path, genome_to_json(GenomeRecord{config, Bits(bits, 0), params}).dump());
+  return path;
+}
+
+std::vector<std::string> lines_of(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+TEST(WalkerReplay, WritesOneTraceRowPerStep) {
+  const auto dir = std::filesystem::temp_directory_path() / ("evodyn_walker_replay_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const std::string task : {"leg", "walker"}) {
+    const auto genome = write_genome(task, dir);
+    const auto out = dir / (task + "_replay");
+    const std::string command = std::string(EVODYN_BINARY) + " replay --genome " + genome.string() + " --out " +
+                                out.string() + " --start -0.95 --lesion > /dev/null 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    const auto rows = lines_of(out / "trace_0.csv");
+    ASSERT_EQ(rows.size(), 1u + 201u) << "header + the start + 200 steps of 0.1";
+    const std::string& header = rows.front();
+    EXPECT_EQ(header.rfind("time,body_x,body_velocity,stable,angle_", 0), 0u) << header;
+    EXPECT_NE(header.find(task == "leg" ? "out_R1.inter_b" : "out_R3.inter_b"), std::string::npos) << header;
+    const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
+    EXPECT_EQ(summary["lesion"], true);
+    EXPECT_EQ(summary["walks"][0]["sensors"], false);
+    // --start -0.95: every leg at 95% of its full backward angle (-pi/6).
+    for (double angle : summary["walks"][0]["start_angles"]) EXPECT_NEAR(angle, -0.95 * 0.5235987756, 1e-9);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace evodyn
