@@ -89,9 +89,9 @@ for condition in ["reflexive", "cpg", "mixed"]:
     for s in seeds:
         a, b = load(run, s, "sensors"), load(run, s, "lesion")
         row(run, s, a, b)
-        ok += rhythmic(a if condition != "cpg" else b)
-    summary.append(f"single leg {condition}: {ok} of {len(seeds)} seeds step rhythmically "
-                   f"({'without' if condition == 'cpg' else 'with'} the sensor)")
+        ok += {"reflexive": rhythmic(a), "cpg": rhythmic(b), "mixed": rhythmic(a) and rhythmic(b)}[condition]
+    where = {"reflexive": "with the sensor", "cpg": "without the sensor", "mixed": "both with and without the sensor"}
+    summary.append(f"single leg {condition}: {ok} of {len(seeds)} seeds step rhythmically ({where[condition]})")
 reflex = [(s, load("leg_reflexive", s, "sensors"), load("leg_reflexive", s, "lesion")) for s in seeds]
 stops = sum(rhythmic(a) and not rhythmic(b) for _, a, b in reflex)
 summary.append(f"lesion of reflexive legs: {stops} of {len(seeds)} step with the sensor and stop without it")
