@@ -32,7 +32,7 @@ void declare_chemotaxis_keys(Schema& s) {
          "Initial neuron states are drawn uniformly from [lo, hi] each trial"});
   s.add({"task.sensor_transform", T::String, std::string("log"),
          "Sensory neuron input: log = gain * (1 + log10(I) / decades), linear = gain * I", -inf, inf, {"log", "linear"}});
-  s.add({"task.sensor_gain", T::Double, 10.0, "Gain of the sensor transform", 0, 1e6});
+  s.add({"task.sensor_gain", T::Double, 20.0, "Gain of the sensor transform", 0, 1e6});
   s.add({"task.field_decades", T::Double, 5.0,
          "Orders of magnitude the chemical intensity falls from the patch centre to the farthest corner", 0.1, 12});
   s.add({"task.success_radius", T::Double, 20.0,

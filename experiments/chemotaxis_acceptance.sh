@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Chemotaxis acceptance (sections 3 and 4): five seeds of the standard GA with the
+# Appendix settings (configs/chemotaxis.toml, 48,000 trials). A seed passes when its best
+# genome, re-scored over fresh neuron states, has a mean error below 200 px^2 and ends
+# within 20 px of the patch centre from at least 90% of 100 random starts that evolution
+# never saw. Prints one row per seed and the count of passing seeds.
+#
+# Environment: EVODYN (the CLI, default build/bin/evodyn), OUT (runs folder, default
+# runs/chemotaxis_acceptance), SEEDS (default "1 2 3 4 5"), THREADS (default 2).
+# A seed whose run folder already holds result.json is analysed, not re-run.
+set -euo pipefail
+
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+evodyn="${EVODYN:-$repo/build/bin/evodyn}"
+out="${OUT:-$repo/runs/chemotaxis_acceptance}"
+seeds="${SEEDS:-1 2 3 4 5}"
+threads="${THREADS:-2}"
+mkdir -p "$out"
+
+printf '%-5s %10s %12s %10s %9s %9s %8s %6s\n' seed seconds selected rescored success remains gens pass
+passed=0
+total=0
+for seed in $seeds; do
+  run="$out/seed$seed"
+  if [[ ! -f "$run/result.json" ]]; then
+    "$evodyn" evolve --config "$repo/configs/chemotaxis.toml" --seed "$seed" --threads "$threads" --out "$run" --quiet
+  fi
+  "$evodyn" analyze behavior --genome "$run/best.json" --starts 100 --seed 1000 --json > "$run/behavior.json"
+  seconds=$(jq '.seconds' "$run/result.json")
+  selected=$(jq '.best.selected_fitness' "$run/result.json")
+  rescored=$(jq '.best.rescored.mean' "$run/result.json")
+  generations=$(jq '.generations' "$run/result.json")
+  success=$(jq '.success_fraction' "$run/behavior.json")
+  remains=$(jq '.remains_fraction' "$run/behavior.json")
+  verdict=$(jq -n --argjson e "$rescored" --argjson s "$success" 'if $e < 200 and $s >= 0.9 then "yes" else "no" end' -r)
+  [[ "$verdict" == yes ]] && passed=$((passed + 1))
+  total=$((total + 1))
+  printf '%-5s %10.0f %12.2f %10.2f %9.2f %9.2f %8s %6s\n' "$seed" "$seconds" "$selected" "$rescored" "$success" \
+    "$remains" "$generations" "$verdict"
+done
+echo "passed $passed of $total seeds (need 4 of 5)"
