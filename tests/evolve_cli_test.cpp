@@ -1,10 +1,6 @@
 // `evodyn evolve` end to end, through the CLI binary, on De Jong's F1.
 #include <gtest/gtest.h>
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <fstream>
@@ -13,8 +9,7 @@
 #include <thread>
 
 #include "evodyn/atomic_file.hpp"
-
-extern char** environ;
+#include "support/cli_runner.hpp"
 
 namespace {
 
@@ -22,43 +17,11 @@ namespace fs = std::filesystem;
 
 const std::string kConfig = std::string(EVODYN_SOURCE_DIR) + "/configs/dejong_f1.toml";
 
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
+using evodyn::testing::CliOutcome;
+using evodyn::testing::spawn_cli;
 
-pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> storage = args;
-  storage.insert(storage.begin(), EVODYN_BINARY);
-  std::vector<char*> argv;
-  for (auto& a : storage) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  EXPECT_EQ(posix_spawn(&pid, EVODYN_BINARY, &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
-
-class EvolveCli : public ::testing::Test {
+class EvolveCli : public evodyn::testing::CliTest {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() / ("evodyn_cli_test_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-
-  Outcome run(const std::vector<std::string>& args) {
-    const pid_t pid = spawn(args, root_ / "stdout", root_ / "stderr");
-    int status = 0;
-    waitpid(pid, &status, 0);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, evodyn::read_file(root_ / "stdout"),
-            evodyn::read_file(root_ / "stderr")};
-  }
   std::vector<std::string> evolve(const fs::path& out, const std::string& trials, const std::string& threads) {
     return {"evolve", "--config", kConfig, "--set", "ga.total_trials=" + trials, "--set", "ga.population_size=30",
             "--set", "ga.options=cela", "--set", "run.rescore_draws=5", "--seed", "5", "--threads", threads,
@@ -75,11 +38,10 @@ class EvolveCli : public ::testing::Test {
     EXPECT_EQ(evodyn::read_file(a / "structures.json"), evodyn::read_file(b / "structures.json"));
     EXPECT_EQ(log_without_seconds(a), log_without_seconds(b));
   }
-  fs::path root_;
 };
 
 TEST_F(EvolveCli, WritesTheRunFolderAndASummaryWithSelectedAndRescoredBest) {
-  const Outcome o = run(evolve(root_ / "run", "600", "1"));
+  const CliOutcome o = run(evolve(root_ / "run", "600", "1"));
   ASSERT_EQ(o.status, 0) << o.err;
   EXPECT_EQ(o.err, "") << "--quiet";
   EXPECT_NE(o.out.find("(selected, one draw)"), std::string::npos) << o.out;
@@ -93,7 +55,7 @@ TEST_F(EvolveCli, WritesTheRunFolderAndASummaryWithSelectedAndRescoredBest) {
   // The budget rule: the run stops at the first generation boundary at or past the budget.
   EXPECT_EQ(nlohmann::json::parse(evodyn::read_file(root_ / "run" / "result.json"))["trials"], 600);
   // The saved config re-runs the experiment.
-  const Outcome again = run({"evolve", "--config", (root_ / "run" / "config.toml").string(), "--out",
+  const CliOutcome again = run({"evolve", "--config", (root_ / "run" / "config.toml").string(), "--out",
                              (root_ / "again").string(), "--quiet"});
   ASSERT_EQ(again.status, 0) << again.err;
   expect_same_results(root_ / "run", root_ / "again");
@@ -107,7 +69,7 @@ TEST_F(EvolveCli, SameSeedGivesIdenticalResultsWithOneAndTwoThreads) {
 
 TEST_F(EvolveCli, KilledRunResumesToTheSameResultsAsAnUninterruptedOne) {
   ASSERT_EQ(run(evolve(root_ / "whole", "3000", "2")).status, 0);
-  const pid_t pid = spawn(evolve(root_ / "killed", "3000", "2"), root_ / "k.out", root_ / "k.err");
+  const pid_t pid = spawn_cli(evolve(root_ / "killed", "3000", "2"), root_ / "k.out", root_ / "k.err");
   // Wait until a few generations are checkpointed, then kill without warning.
   for (int i = 0; i < 2000; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -121,11 +83,11 @@ TEST_F(EvolveCli, KilledRunResumesToTheSameResultsAsAnUninterruptedOne) {
   int status = 0;
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it could be killed";
-  const Outcome resumed = run({"evolve", "--resume", (root_ / "killed").string(), "--threads", "1", "--quiet"});
+  const CliOutcome resumed = run({"evolve", "--resume", (root_ / "killed").string(), "--threads", "1", "--quiet"});
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   expect_same_results(root_ / "whole", root_ / "killed");
 
-  const Outcome finished = run({"evolve", "--resume", (root_ / "killed").string()});
+  const CliOutcome finished = run({"evolve", "--resume", (root_ / "killed").string()});
   EXPECT_EQ(finished.status, 0);
   EXPECT_NE(finished.out.find("already finished"), std::string::npos) << finished.out;
 }
@@ -135,28 +97,28 @@ TEST_F(EvolveCli, CorruptCheckpointFailsWithOneLineNamingTheFile) {
   const fs::path checkpoint = root_ / "run" / "checkpoint.json";
   const std::string text = evodyn::read_file(checkpoint);
   evodyn::write_file_atomically(checkpoint, text.substr(0, text.size() / 3));
-  const Outcome o = run({"evolve", "--resume", (root_ / "run").string()});
+  const CliOutcome o = run({"evolve", "--resume", (root_ / "run").string()});
   EXPECT_NE(o.status, 0);
   EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
   EXPECT_NE(o.err.find(checkpoint.string()), std::string::npos) << o.err;
 
-  const Outcome missing = run({"evolve", "--resume", (root_ / "nowhere").string()});
+  const CliOutcome missing = run({"evolve", "--resume", (root_ / "nowhere").string()});
   EXPECT_NE(missing.status, 0);
   EXPECT_NE(missing.err.find("checkpoint.json"), std::string::npos) << missing.err;
 }
 
 TEST_F(EvolveCli, RejectsAModelForABodilessTaskAndConfigOptionsOnResume) {
-  const Outcome model = run({"evolve", "--config", kConfig, "--model", "leg.xml", "--out", (root_ / "m").string()});
+  const CliOutcome model = run({"evolve", "--config", kConfig, "--model", "leg.xml", "--out", (root_ / "m").string()});
   EXPECT_NE(model.status, 0);
   EXPECT_NE(model.err.find("--model"), std::string::npos) << model.err;
   EXPECT_FALSE(fs::exists(root_ / "m"));
-  const Outcome mixed = run({"evolve", "--resume", (root_ / "m").string(), "--seed", "3"});
+  const CliOutcome mixed = run({"evolve", "--resume", (root_ / "m").string(), "--seed", "3"});
   EXPECT_NE(mixed.status, 0);
   EXPECT_NE(mixed.err.find("--resume"), std::string::npos) << mixed.err;
 }
 
 TEST_F(EvolveCli, InfoJsonDescribesTheExperiment) {
-  const Outcome o = run({"info", "--config", kConfig, "--json"});
+  const CliOutcome o = run({"info", "--config", kConfig, "--json"});
   ASSERT_EQ(o.status, 0) << o.err;
   const auto j = nlohmann::json::parse(o.out);
   EXPECT_EQ(j["task"], "dejong_f1");

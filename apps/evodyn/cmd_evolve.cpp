@@ -70,7 +70,8 @@ CommandRegistrar registrar{"evolve", "Evolve controllers for an experiment into 
   app.add_option("--out", o->out, "Run folder (default: runs/<config name>-seed<N>)");
   app.add_option("--resume", o->resume, "Continue the run in this folder from its checkpoint");
   app.add_option("--pause-after", o->pause_after, "Stop resumably after this many generations")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Validator([](const std::string& n) { return n.starts_with('-') ? "must not be negative" : ""; },
+                             "N >= 0"));
   app.add_flag("--quiet", o->quiet, "No progress line");
   return CommandRun([o] {
     RunOptions options;

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "evodyn/atomic_file.hpp"
 #include "evodyn/error.hpp"
 #include "evodyn/replay.hpp"
 
@@ -46,7 +47,7 @@ CommandRegistrar registrar{"replay", "Play a saved genome back: traces (CSV), su
     if (!o->model.empty()) genome.config.set("task.model", o->model);
     for (const auto& s : o->starts) o->replay.starts.push_back(parse_numbers(s));
     o->replay.out = o->out;
-    std::filesystem::create_directories(o->replay.out);
+    create_output_folder(o->replay.out);
     find_replay(genome.config.task_name())(genome, o->replay);
     std::cout << "replay written to " << o->out << "\n";
     return 0;

@@ -17,6 +17,15 @@ std::vector<Command>& commands() {
   return list;
 }
 
+// Scripts read the last line of stderr: a message from a library (MuJoCo's parser
+// writes several lines) is folded into one.
+void report(const char* kind, std::string message) {
+  while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
+  for (char& c : message)
+    if (c == '\n' || c == '\r') c = ' ';
+  std::fprintf(stderr, "evodyn: %s: %s\n", kind, message.c_str());
+}
+
 }  // namespace
 
 CommandRegistrar::CommandRegistrar(std::string name, std::string summary, CommandSetup setup) {
@@ -71,16 +80,24 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help goes to stdout as CLI11 prints it; a mistake is one line like every other error.
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    // CLI11 reports a misspelt command as "A subcommand is required", which hides the typo.
+    if (argc > 1 && argv[1][0] != '-' && app.get_subcommands([&](CLI::App* s) { return s->get_name() == argv[1]; }).empty()) {
+      report("error", std::string(argv[1]) + ": unknown command (--help lists them)");
+      return e.get_exit_code();
+    }
+    report("error", std::string(e.what()) + " (--help lists the options)");
+    return e.get_exit_code();
   }
   try {
     for (auto& [sub, run] : runs)
       if (sub->parsed()) return run();
   } catch (const evodyn::Error& e) {
-    std::fprintf(stderr, "evodyn: error: %s\n", e.what());
+    report("error", e.what());
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "evodyn: internal error: %s\n", e.what());
+    report("internal error", e.what());
     return 2;
   }
   return 1;

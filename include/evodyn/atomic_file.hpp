@@ -8,5 +8,7 @@ namespace evodyn {
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view contents);
 std::string read_file(const std::filesystem::path& path);  // throws Error naming the path
+// Creates an output folder and its parents; an Error names the folder when it cannot.
+void create_output_folder(const std::filesystem::path& dir);
 
 }  // namespace evodyn

@@ -23,5 +23,7 @@ struct Checkpoint {
 void write_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
 // Errors name the file: missing, not JSON, not a checkpoint, malformed fields.
 Checkpoint read_checkpoint(const std::filesystem::path& path);
+// The same checks on a checkpoint's text; `source` names it in errors.
+Checkpoint parse_checkpoint(const std::string& text, const std::string& source);
 
 }  // namespace evodyn

@@ -69,6 +69,8 @@ class Config {
   Config(Schema schema, std::string source);
   const Value& at(const std::string& key, ValueType type) const;
   Value checked(const KeySpec& spec, Value value) const;
+  // `origin` names where the value came from in errors (the file, or "--set KEY=VALUE").
+  Value checked(const KeySpec& spec, Value value, const std::string& origin) const;
 
   Schema schema_;
   std::string source_;

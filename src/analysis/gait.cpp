@@ -102,7 +102,7 @@ std::optional<bool> is_tripod(const std::vector<LegGait>& legs, double tolerance
   if (legs.size() != targets.size()) return std::nullopt;
   bool tripod = true;
   for (const auto& [label, target] : targets) {
-    const auto it = std::find_if(legs.begin(), legs.end(), [&](const LegGait& g) { return g.label == label; });
+    const auto it = std::find_if(legs.begin(), legs.end(), [&wanted = label](const LegGait& g) { return g.label == wanted; });
     if (it == legs.end()) return std::nullopt;
     if (!it->phase || phase_distance(*it->phase, target) > tolerance || *it->phase_spread > tolerance) tripod = false;
   }

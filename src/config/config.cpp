@@ -209,7 +209,7 @@ void Config::set_from_string(const std::string& assignment) {
   }
   if (!value && spec->type == ValueType::String) value = Value{text};
   if (!value) throw Error("--set " + key + ": '" + text + "' is not " + type_name(spec->type));
-  values_[key] = checked(*spec, std::move(*value));
+  values_[key] = checked(*spec, std::move(*value), "--set " + assignment);
 }
 
 void Config::set(const std::string& key, Value value) {
@@ -219,7 +219,11 @@ void Config::set(const std::string& key, Value value) {
 }
 
 Value Config::checked(const KeySpec& spec, Value value) const {
-  auto fail = [&](const std::string& why) { throw Error(source_ + ": " + spec.key + ": " + why); };
+  return checked(spec, std::move(value), source_ + ": " + spec.key);
+}
+
+Value Config::checked(const KeySpec& spec, Value value, const std::string& origin) const {
+  auto fail = [&](const std::string& why) { throw Error(origin + ": " + why); };
   auto check_range = [&](double x) {
     if (!std::isfinite(x)) fail("must be finite");
     if (x < spec.min || x > spec.max)

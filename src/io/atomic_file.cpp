@@ -48,4 +48,10 @@ std::string read_file(const std::filesystem::path& path) {
   return text.str();
 }
 
+void create_output_folder(const std::filesystem::path& dir) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw Error(dir.string() + ": cannot create the output folder: " + error.message());
+}
+
 }  // namespace evodyn

@@ -20,17 +20,21 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
 
 Checkpoint read_checkpoint(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw Error(path.string() + ": no checkpoint (is this a run folder?)");
-  const std::string text = read_file(path);
+  return parse_checkpoint(read_file(path), path.string());
+}
+
+Checkpoint parse_checkpoint(const std::string& text, const std::string& source) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw Error(path.string() + ": corrupt checkpoint: not valid JSON (byte " + std::to_string(e.byte) + ")");
+    throw Error(source + ": corrupt checkpoint: not valid JSON (byte " + std::to_string(e.byte) + ")");
   }
-  if (!j.is_object() || j.value("format", "") != kFormat)
-    throw Error(path.string() + ": not an evodyn checkpoint");
-  if (j.value("version", 0) != kVersion)
-    throw Error(path.string() + ": checkpoint version " + j.value("version", nlohmann::json()).dump() +
+  // Compared as JSON values: a "format" or "version" of the wrong type is just a mismatch.
+  if (!j.is_object() || !j.contains("format") || j["format"] != kFormat)
+    throw Error(source + ": not an evodyn checkpoint");
+  if (!j.contains("version") || j["version"] != kVersion)
+    throw Error(source + ": checkpoint version " + j.value("version", nlohmann::json()).dump() +
                 " is not the supported version " + std::to_string(kVersion));
   Checkpoint c;
   try {
@@ -42,7 +46,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     c.ga_state = j.at("ga");
     c.result = j.at("result");
   } catch (const nlohmann::json::exception& e) {
-    throw Error(path.string() + ": corrupt checkpoint: " + e.what());
+    throw Error(source + ": corrupt checkpoint: " + e.what());
   }
   return c;
 }

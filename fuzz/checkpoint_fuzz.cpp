@@ -1,0 +1,31 @@
+// libFuzzer harness: arbitrary bytes as a run's checkpoint.json, through every check
+// `evodyn evolve --resume` makes before it continues (format, config, GA state shape).
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "evodyn/checkpoint.hpp"
+#include "evodyn/config.hpp"
+#include "evodyn/error.hpp"
+#include "evodyn/ga.hpp"
+#include "evodyn/task.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  const std::string source = "fuzz/checkpoint.json";
+  try {
+    const evodyn::Checkpoint checkpoint = evodyn::parse_checkpoint(text, source);
+    const evodyn::Config config = evodyn::Config::from_json(checkpoint.config, source);
+    const auto task = evodyn::make_task(config);
+    evodyn::GeneticAlgorithm ga(evodyn::GaSettings::from_config(config), evodyn::make_encoding(config, *task), 1);
+    try {
+      ga.restore_state(checkpoint.ga_state);
+    } catch (const nlohmann::json::exception&) {
+      // A resumed run reports these as "corrupt checkpoint: GA state: ...".
+    }
+    (void)ga.save_state();
+  } catch (const evodyn::Error&) {
+    // Rejected with a message: the expected outcome for bad input.
+  }
+  return 0;
+}

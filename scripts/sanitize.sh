@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Builds the unit tests with sanitizers and runs them: MODE is "address" (ASan+UBSan,
+# into build-asan/) or "thread" (TSan, into build-tsan/). Tests labelled "slow" are
+# skipped under TSan, which slows MuJoCo-heavy tests 5-15x.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode="${1:-}"
+case "$mode" in
+  address) build=build-asan; skip=() ;;
+  thread) build=build-tsan; skip=(-LE slow) ;;
+  *) echo "usage: scripts/sanitize.sh address|thread" >&2; exit 2 ;;
+esac
+bash scripts/install-deps.sh
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEVODYN_SANITIZE="$mode" -DEVODYN_BUILD_BENCH=OFF
+cmake --build "$build" -j"$(nproc)"
+# Suppressions (third-party noise only, each with the reason) live in .ci/<sanitizer>.supp.
+suppress() { [ -f ".ci/$1.supp" ] && echo ":suppressions=$PWD/.ci/$1.supp" || true; }
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1$(suppress asan)"
+export LSAN_OPTIONS="print_suppressions=0$(suppress lsan)"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1$(suppress ubsan)"
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1$(suppress tsan)"
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)" "${skip[@]}"

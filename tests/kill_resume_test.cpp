@@ -1,0 +1,105 @@
+// `evodyn evolve` killed with SIGKILL at several moments and resumed each time ends
+// with the results of an uninterrupted run, and no kill leaves a corrupt file behind.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "evodyn/atomic_file.hpp"
+#include "evodyn/rng.hpp"
+#include "support/cli_runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using evodyn::testing::CliOutcome;
+using Clock = std::chrono::steady_clock;
+
+const std::string kConfig = std::string(EVODYN_SOURCE_DIR) + "/configs/dejong_f1.toml";
+constexpr int kKills = 5;
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::string log_without_seconds(const fs::path& dir) {
+  std::string out;
+  for (const auto& line : lines_of(evodyn::read_file(dir / "log.csv"))) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+// What a reader may find in a run folder at any moment: every finished file whole.
+void expect_consistent_folder(const fs::path& dir, int kill) {
+  if (!fs::exists(dir)) return;  // killed before the run folder was made
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const fs::path& p = entry.path();
+    if (p.extension() != ".json") continue;
+    EXPECT_NO_THROW((void)nlohmann::json::parse(evodyn::read_file(p))) << "kill " << kill << ": " << p;
+  }
+  if (!fs::exists(dir / "log.csv")) return;
+  const auto rows = lines_of(evodyn::read_file(dir / "log.csv"));
+  ASSERT_FALSE(rows.empty()) << "kill " << kill;
+  const auto columns = std::count(rows[0].begin(), rows[0].end(), ',');
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    EXPECT_EQ(std::count(rows[r].begin(), rows[r].end(), ','), columns) << "kill " << kill << " row " << r;
+    EXPECT_EQ(rows[r].substr(0, rows[r].find(',')), std::to_string(r - 1)) << "kill " << kill << ": generations in order";
+  }
+  // The log is written before the checkpoint of the same generation, never after.
+  if (fs::exists(dir / "checkpoint.json")) {
+    const auto checkpoint = nlohmann::json::parse(evodyn::read_file(dir / "checkpoint.json"));
+    EXPECT_GE(rows.size() - 1, checkpoint["history"].size()) << "kill " << kill;
+  }
+}
+
+class KillResume : public evodyn::testing::CliTest {
+ protected:
+  std::vector<std::string> start_args(const fs::path& out, const std::string& threads) {
+    // Mutation keeps the population from converging, so the run spends its whole budget (~350 generations).
+    return {"evolve", "--config", kConfig, "--set", "ga.total_trials=7500", "--set", "ga.population_size=30",
+            "--set", "ga.mutation_rate=0.02", "--set", "ga.maximum_bias=1", "--set", "run.rescore_draws=5",
+            "--seed", "11", "--threads", threads, "--out", out.string(), "--quiet"};
+  }
+};
+
+TEST_F(KillResume, FiveKillsAtRandomMomentsChangeNothing) {
+  const auto whole_start = Clock::now();
+  ASSERT_EQ(run(start_args(root_ / "whole", "1")).status, 0);
+  const double whole_seconds = std::chrono::duration<double>(Clock::now() - whole_start).count();
+
+  // Each session is killed after a fixed-seed random share of one whole run's time, so the
+  // kills fall at different generations and at different points within a generation.
+  evodyn::Rng moments(20261212);
+  const fs::path dir = root_ / "killed";
+  int interrupted = 0;
+  for (int kill = 0; kill < kKills; ++kill) {
+    // Before the first checkpoint exists there is nothing to resume: the run starts over.
+    const std::vector<std::string> args = fs::exists(dir / "checkpoint.json")
+        ? std::vector<std::string>{"evolve", "--resume", dir.string(), "--threads", "2", "--quiet"}
+        : start_args(dir, "2");
+    const pid_t pid = evodyn::testing::spawn_cli(args, root_ / "k.out", root_ / "k.err");
+    const double delay = whole_seconds * moments.uniform(0.02, 0.3);
+    std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (WIFSIGNALED(status)) ++interrupted;
+    else EXPECT_EQ(WEXITSTATUS(status), 0) << evodyn::read_file(root_ / "k.err");
+    expect_consistent_folder(dir, kill);
+  }
+  EXPECT_GE(interrupted, 2) << "most kills should land while the run is going";
+
+  const CliOutcome resumed = run({"evolve", "--resume", dir.string(), "--quiet"});
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(evodyn::read_file(root_ / "whole" / "best.json"), evodyn::read_file(dir / "best.json"));
+  EXPECT_EQ(evodyn::read_file(root_ / "whole" / "structures.json"), evodyn::read_file(dir / "structures.json"));
+  EXPECT_EQ(log_without_seconds(root_ / "whole"), log_without_seconds(dir));
+  expect_consistent_folder(dir, kKills);
+}
+
+}  // namespace
