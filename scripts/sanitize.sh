@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the unit tests with sanitizers and runs them: MODE is "address" (ASan+UBSan,
-# into build-asan/) or "thread" (TSan, into build-tsan/). Tests labelled "slow" are
-# skipped under TSan, which slows MuJoCo-heavy tests 5-15x.
+# into build-asan/) or "thread" (TSan, into build-tsan/). Under TSan, tests given the
+# ctest label "slow" are skipped.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode="${1:-}"
