@@ -44,7 +44,7 @@ TEST_F(EvolveCli, WritesTheRunFolderAndASummaryWithSelectedAndRescoredBest) {
   const CliOutcome o = run(evolve(root_ / "run", "600", "1"));
   ASSERT_EQ(o.status, 0) << o.err;
   EXPECT_EQ(o.err, "") << "--quiet";
-  EXPECT_NE(o.out.find("(selected, one draw)"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("(one draw; saved structure #"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("re-scored"), std::string::npos) << o.out;
   for (const char* f : {"config.toml", "log.csv", "dpe.log", "best.json", "structures.json", "checkpoint.json",
                         "result.json", "fitness.png"})
@@ -53,7 +53,18 @@ TEST_F(EvolveCli, WritesTheRunFolderAndASummaryWithSelectedAndRescoredBest) {
   EXPECT_EQ(log.substr(0, log.find('\n')),
             "generation,trials,evaluated,best,mean,std,best_ever,bias,converged,dpe_zooms,diverged,seconds");
   // The budget rule: the run stops at the first generation boundary at or past the budget.
-  EXPECT_EQ(nlohmann::json::parse(evodyn::read_file(root_ / "run" / "result.json"))["trials"], 600);
+  const auto result = nlohmann::json::parse(evodyn::read_file(root_ / "run" / "result.json"));
+  EXPECT_EQ(result["trials"], 600);
+  // best.json is the saved structure with the lowest mean over fresh draws, not the luckiest draw.
+  const auto means = result["best"]["candidate_means"].get<std::vector<double>>();
+  ASSERT_EQ(means.size(), 10u);
+  const auto chosen = result["best"]["chosen_rank"].get<std::size_t>();
+  for (double m : means) EXPECT_LE(means[chosen], m);
+  const auto structures = nlohmann::json::parse(evodyn::read_file(root_ / "run" / "structures.json"));
+  const auto best = nlohmann::json::parse(evodyn::read_file(root_ / "run" / "best.json"));
+  EXPECT_EQ(best["bits"], structures[chosen]["bits"]);
+  EXPECT_EQ(best["fitness"], result["best"]["selected_fitness"]);
+  EXPECT_LE(structures[0]["fitness"].get<double>(), best["fitness"].get<double>());
   // The saved config re-runs the experiment.
   const CliOutcome again = run({"evolve", "--config", (root_ / "run" / "config.toml").string(), "--out",
                              (root_ / "again").string(), "--quiet"});

@@ -39,6 +39,7 @@ struct RunSummary {
   std::int64_t trials = 0;
   double seconds = 0.0;
   double selected_fitness = 0.0;  // the single noisy draw that made the best genome the best
+  std::int64_t chosen_rank = 0;   // rank of best.json among the saved structures (0 = best single draw)
   std::optional<double> rescored_mean, rescored_std;
   std::int64_t rescore_draws = 0;
 };
@@ -50,5 +51,8 @@ RunSummary resume_run(const std::filesystem::path& dir, const RunOptions& option
 
 // Salt of the re-scoring seeds: stream_seed(run.seed ^ kRescoreSalt, 0, k) never meets an evolution seed's stream.
 inline constexpr std::uint64_t kRescoreSalt = 0x5245'5343'4f52'4531ULL;
+// Salt of the draws that choose best.json among the final candidates: apart from the
+// reporting draws, so the reported re-score is not flattered by the choice.
+inline constexpr std::uint64_t kSelectSalt = 0x5345'4c45'4354'3031ULL;
 
 }  // namespace evodyn

@@ -37,6 +37,8 @@ Schema core_schema() {
   s.add({"run.seed", T::Int, std::int64_t{1}, "Run seed: with the config it fixes every random draw", 0, 9.2e18});
   s.add({"run.threads", T::Int, std::int64_t{0}, "Evaluation threads (0: one per core); results do not depend on it", 0, 1024});
   s.add({"run.rescore_draws", T::Int, std::int64_t{100}, "Fresh noisy draws used to re-score the final best genome", 0, 1e7});
+  s.add({"run.final_candidates", T::Int, std::int64_t{10}, "The best saved structures re-scored at the end; best.json is the one with the lowest mean (1: the best single draw)", 1, 1e6});
+  s.add({"run.selection_draws", T::Int, std::int64_t{30}, "Fresh draws per final candidate when choosing best.json (apart from the reporting draws)", 1, 1e7});
   return s;
 }
 

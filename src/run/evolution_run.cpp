@@ -101,9 +101,31 @@ class EvolutionRun {
     session_trials_ += static_cast<std::int64_t>(indices.size());
   }
 
+  // The best single draw of a noisy search is mostly luck: re-score the best few saved
+  // structures over fresh draws and keep the one with the lowest mean.
+  std::size_t choose_final(std::vector<double>& means) const {
+    const auto& saved = ga_.saved_structures();
+    const auto count = std::min<std::size_t>(saved.size(), static_cast<std::size_t>(config_.get_int("run.final_candidates")));
+    if (count <= 1) return 0;
+    const auto seed = static_cast<std::uint64_t>(config_.get_int("run.seed")) ^ kSelectSalt;
+    const auto draws = config_.get_int("run.selection_draws");
+    std::size_t chosen = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+      means.push_back(rescore(*evaluator_, saved[k].parameters, seed, draws).mean);
+      if (means[k] < means[chosen]) chosen = k;
+    }
+    return chosen;
+  }
+
   RunSummary finish() {
     RunSummary s = summary(true);
-    GenomeRecord best = best_record();
+    std::vector<double> candidate_means;
+    const std::size_t chosen = choose_final(candidate_means);
+    GenomeRecord best = ga_.saved_structures().empty()
+                            ? best_record()
+                            : genome_record(ga_.saved_structures()[chosen], ga_.encoding(), genome_config());
+    s.selected_fitness = best.fitness;
+    s.chosen_rank = static_cast<std::int64_t>(chosen);
     const auto draws = config_.get_int("run.rescore_draws");
     nlohmann::json rescored = nullptr;
     if (draws > 0) {
@@ -127,6 +149,9 @@ class EvolutionRun {
     const nlohmann::json result = {{"stop_reason", s.stop_reason}, {"generations", s.generations},
                                    {"trials", s.trials}, {"seconds", s.seconds}, {"threads", evaluator_->workers()},
                                    {"best", {{"selected_fitness", s.selected_fitness},
+                                             {"best_single_draw", ga_.best_ever().fitness},
+                                             {"chosen_rank", s.chosen_rank},
+                                             {"candidate_means", candidate_means},
                                              {"generation", best.generation}, {"rescored", rescored}}},
                                    {"figure", figure}};
     save_checkpoint(true, result);
@@ -191,6 +216,7 @@ RunSummary summary_of_finished(const Checkpoint& c, const fs::path& dir, const f
     s.trials = r.at("trials").get<std::int64_t>();
     s.seconds = r.at("seconds").get<double>();
     s.selected_fitness = r.at("best").at("selected_fitness").get<double>();
+    s.chosen_rank = r.at("best").value("chosen_rank", std::int64_t{0});
     if (const auto& rescored = r.at("best").at("rescored"); !rescored.is_null()) {
       s.rescored_mean = rescored.at("mean").get<double>();
       s.rescored_std = rescored.at("std").get<double>();
