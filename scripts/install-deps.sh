@@ -5,7 +5,7 @@ packages=(
   build-essential cmake pkg-config
   libmujoco-dev libqhull-dev libeigen3-dev libosmesa6-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
-  libpng-dev gnuplot-nox ffmpeg
+  libpng-dev gnuplot-nox ffmpeg jq
 )
 missing=()
 for p in "${packages[@]}"; do
