@@ -61,12 +61,13 @@ def commit():
 def assess(claims, study):
     assessed = []
     for claim in claims:
+        started = time.monotonic()
         try:
             finding = claim.assess(study)
-        except (EvodynError, OSError, KeyError, ValueError, ZeroDivisionError) as e:
+        except Exception as e:  # one failed analysis must not cost the whole report
             traceback.print_exc()
             finding = Finding("not assessed", f"the analysis failed: {e}")
-        print(f"  {finding.verdict:15s} {claim.title}", flush=True)
+        print(f"  {finding.verdict:15s} {claim.title} ({time.monotonic() - started:.0f} s)", flush=True)
         assessed.append((claim, finding))
     return assessed
 

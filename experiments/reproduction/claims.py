@@ -62,7 +62,11 @@ def best_table(runs):
     """Each run's best: the selected single draw and the re-score over fresh draws."""
     rows = [(r.name, number(r.result["selected"]), f"{number(r.result['rescored'])} ± {number(r.result['rescored_std'])}",
              r.result["generations"], r.result["trials"], r.result["stop_reason"]) for r in runs]
-    return table(["run", "best (selected draw)", "best re-scored (± sd)", "generations", "trials", "stop"], rows)
+    lines = table(["run", "best (selected draw)", "best re-scored (± sd)", "generations", "trials", "stop"], rows)
+    if len(runs) > 1:
+        lines += ["", f"Over these runs: selected {spread_text([r.result['selected'] for r in runs])}; "
+                      f"re-scored {spread_text([r.result['rescored'] for r in runs])}."]
+    return lines
 
 
 def counts_text(counts):

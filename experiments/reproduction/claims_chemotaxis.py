@@ -138,7 +138,7 @@ def single_sensor(study):
     numbers = table(["agent", f"finds the patch (of {STARTS})", "full turns before arrival (mean)",
                      "loop radius vs distance (Spearman, mean)", "starts with shrinking loops", "near-patch classes"],
                     rows)
-    figures.save(study.figure("fig_single_sensor.png"), panels, columns=2, width=900, row_height=450)
+    figures.save(study.figure("fig_single_sensor.png"), panels, columns=2, width=760, row_height=380)
     verdict = decide(all(loops_all) and all(effective_all), any(loops_all))
     why = {REPRODUCED: "every single-sensor agent loops with a radius that shrinks near the patch and finds it",
            PARTLY: "some agents loop with shrinking radius, but not all, or they do not find the patch reliably",

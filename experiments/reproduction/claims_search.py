@@ -1,6 +1,6 @@
 """Section 4, Figs. 4-8: the GA search against random sampling and single operators."""
 from . import figures, measures
-from .claims import Claim, Finding, PARTLY, REPRODUCED, NOT, best_table, decide, number, spread_text, table
+from .claims import Claim, Finding, PARTLY, REPRODUCED, NOT, best_table, decide, number, table
 
 SECTION = "4 An examination of the GA search"
 STANDARD, RANDOM, SELECTION, CROSSOVER = ("chemotaxis_standard", "chemotaxis_random", "chemotaxis_selection",
@@ -55,7 +55,7 @@ def standard_best(study):
     why = {REPRODUCED: "every run's best stays within about 12 px on fresh draws too",
            PARTLY: "the selected single draws reach about 100, but re-scored over fresh draws not every best does",
            NOT: "no run's best came near an error of 100"}[verdict]
-    numbers = best_table(runs) + ["", f"Selected: {spread_text(selected)}; re-scored: {spread_text(rescored)}."]
+    numbers = best_table(runs)
     return Finding(verdict, why + ".", numbers, ["fig4_standard_ga.png"])
 
 

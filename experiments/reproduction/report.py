@@ -70,9 +70,10 @@ def render(study, assessed, commit, command, wall_seconds):
     out += ["## Summary", "", ", ".join(f"{v}: {n}" for v, n in counts.items()) + ".", ""]
     out += table(["#", "claim", "verdict"], [(k + 1, c.title, f.verdict) for k, (c, f) in enumerate(assessed)])
     out += ["", "## Budgets and runs", ""] + budget_lines(scale)
-    out += ["", f"Runs: seeds 1..n per experiment; run folders under experiments/runs/{scale}/. "
-                f"This invocation took {wall_seconds:.0f} s of wall time (runs reused from earlier invocations "
-                "cost nothing here; each run's own time is in the table).", ""]
+    evolution_seconds = sum(r.result["seconds"] for e in plan.EXPERIMENTS for r in study.runs(e.name))
+    out += ["", f"Runs: seeds 1..n per experiment; run folders under experiments/runs/{scale}/. The runs' own "
+                f"times (below) sum to {evolution_seconds:.0f} s; this invocation took {wall_seconds:.0f} s of "
+                "wall time (runs reused from earlier invocations cost nothing in it).", ""]
     out += run_lines(study) + ["", "Not run (or not finished) at this scale:", ""] + missing_lines(study)
     section = None
     for k, (claim, finding) in enumerate(assessed):
