@@ -93,6 +93,8 @@ class ChemotaxisTask final : public Task {
   // One trial from `start` for `steps` steps, neuron states drawn from rng; returns the
   // final distance to the patch centre. The observer (if any) sees every step.
   double run_trial(const ChemotaxisStart& start, Rng& rng, int steps, StepObserver* observer);
+  // Length of one evolution trial: task.duration, jittered by task.duration_jitter.
+  int trial_steps(Rng& rng) const;
   // Draws this task's neuron states (uniform in task.neuron_state_range) into `states`.
   void draw_states(Rng& rng, std::span<double> states) const;
   // A start uniform over the arena with a uniform heading.
@@ -109,6 +111,7 @@ class ChemotaxisTask final : public Task {
   std::vector<ChemotaxisStart> starts_;
   double state_lo_, state_hi_;
   int steps_;
+  double jitter_;
   std::vector<double> states_;
 };
 

@@ -20,6 +20,9 @@ void declare_chemotaxis_keys(Schema& s) {
          "one midline sensor, 2 motor, 2 or 3 inter, fully free (35 / 48 parameters)",
          -inf, inf, {"bilateral6", "single5", "single6"}});
   s.add({"task.duration", T::Double, 100.0, "Time units each trial runs before the distance is taken", 0.1, 1e6});
+  s.add({"task.duration_jitter", T::Double, 0.25,
+         "Evolution only: each trial's length is drawn uniformly from duration * [1 - jitter, 1 + jitter], so an "
+         "agent that merely passes the patch at one instant does not score; analyses use the fixed duration", 0, 0.9});
   s.add({"task.starts", T::DoubleList, std::vector<double>{},
          "Explicit trial starts [[x, y, heading_degrees], ...] in px; empty: the diagonal starts below"});
   s.add({"task.start_count", T::Int, std::int64_t{4}, "Number of generated starts (evenly spaced in angle from 45 degrees)", 1, 1000});
@@ -67,6 +70,7 @@ ChemotaxisTask::ChemotaxisTask(const Config& config)
       parameters_(chemotaxis_parameters(agent_.architecture())),
       starts_(chemotaxis_starts(config, agent_.arena())),
       steps_(agent_.steps_for(config.get_double("task.duration"))),
+      jitter_(config.get_double("task.duration_jitter")),
       states_(agent_.layout().neurons) {
   const auto& range = config.get_list("task.neuron_state_range");
   if (range.size() != 2 || range[0] > range[1])
@@ -88,6 +92,11 @@ ChemotaxisStart ChemotaxisTask::random_start(Rng& rng) const {
   return start;
 }
 
+int ChemotaxisTask::trial_steps(Rng& rng) const {
+  if (jitter_ == 0.0) return steps_;
+  return std::max(1, static_cast<int>(std::lround(steps_ * (1.0 + jitter_ * rng.uniform(-1.0, 1.0)))));
+}
+
 double ChemotaxisTask::run_trial(const ChemotaxisStart& start, Rng& rng, int steps, StepObserver* observer) {
   draw_states(rng, states_);
   agent_.reset(start, states_);
@@ -104,7 +113,7 @@ double ChemotaxisTask::evaluate(std::span<const double> params, Rng& rng) {
   agent_.set_parameters(params);
   double sum = 0.0;
   for (const auto& start : starts_) {
-    const double d = run_trial(start, rng, steps_, nullptr);
+    const double d = run_trial(start, rng, trial_steps(rng), nullptr);
     sum += d * d;
   }
   return sum / static_cast<double>(starts_.size());
@@ -122,8 +131,11 @@ void ChemotaxisTask::play(std::span<const double> params, Rng& rng, int trial, S
                 std::to_string(starts_.size()) + " starts)");
   agent_.set_parameters(params);
   // The same draws as evaluate() makes for this trial: skip the earlier trials' states.
-  for (int t = 0; t < trial; ++t) draw_states(rng, states_);
-  run_trial(starts_[trial], rng, steps_, &observer);
+  for (int t = 0; t < trial; ++t) {
+    trial_steps(rng);
+    draw_states(rng, states_);
+  }
+  run_trial(starts_[trial], rng, trial_steps(rng), &observer);
 }
 
 namespace {
