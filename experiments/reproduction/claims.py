@@ -24,7 +24,7 @@ class Claim:
     def assess(self, study):
         missing = study.missing(*self.experiments)
         if missing:
-            return Finding(NOT_RUN, "no finished run at this scale of: " + ", ".join(missing) + ".")
+            return Finding(NOT_RUN, "not every planned run has finished at this scale: " + ", ".join(missing) + ".")
         return self.measure(study)
 
 

@@ -46,11 +46,10 @@ class Study:
     def runs(self, experiment):
         return self._runs.get(experiment, [])
 
-    def have(self, *experiments):
-        return all(self.runs(e) for e in experiments)
-
     def missing(self, *experiments):
-        return [e for e in experiments if not self.runs(e)]
+        """The experiments with fewer finished runs than the scale plans: a claim on them waits for all."""
+        return [f"{e} ({len(self.runs(e))} of {self.planned[e]})" for e in experiments
+                if len(self.runs(e)) < self.planned[e]]
 
     def figure(self, name):
         self.figures.append(name)
