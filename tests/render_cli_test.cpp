@@ -2,6 +2,7 @@
 // controller appears on the frames where the simulation puts it, and
 // `evodyn render` films a genome file into the promised outputs.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -116,7 +117,8 @@ CliResult run_cli(const std::string& args) {
 class RenderCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::path(testing::TempDir()) / "evodyn_render_cli";
+    // ctest runs this suite's tests in parallel processes: one folder per process.
+    dir_ = std::filesystem::path(testing::TempDir()) / ("evodyn_render_cli_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
     GenomeRecord genome{single_sensor_config()};
