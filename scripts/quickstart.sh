@@ -17,7 +17,7 @@ else
 fi
 "$evodyn" analyze gait --genome "$out/best.json" --diagram "$out/gait.png"
 "$evodyn" replay --genome "$out/best.json" --out "$out/replay"
-"$evodyn" render --genome "$out/best.json" --out "$out/render"
+"$evodyn" render --genome "$out/best.json" --out "$out/render" --speed 4
 cat <<TXT
 
 Done. Look at:
