@@ -13,6 +13,7 @@
 #include "evodyn/render/offscreen_renderer.hpp"
 #include "evodyn/render/png_file.hpp"
 #include "evodyn/task.hpp"
+#include "support/pixel_centroid.hpp"
 
 namespace evodyn {
 namespace {
@@ -33,25 +34,9 @@ std::vector<double> straight_ahead_parameters() {
   return p;
 }
 
-struct PixelCentre {
-  double x = 0, y = 0;
-  int count = 0;
-};
-
 // The agent's body is the only saturated blue in the arena.
-PixelCentre blue_centre(const RgbImage& image) {
-  PixelCentre c;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      const std::uint8_t* p = image.row(y) + x * 3;
-      if (p[2] > 120 && p[2] > p[0] + 60 && p[2] > p[1] + 40) {
-        c.x += x + 0.5;
-        c.y += y + 0.5;
-        ++c.count;
-      }
-    }
-  if (c.count) c.x /= c.count, c.y /= c.count;
-  return c;
+testing_support::Centroid blue_centre(const RgbImage& image) {
+  return testing_support::pixel_centroid(image, [](int r, int g, int b) { return b > 120 && b > r + 60 && b > g + 40; });
 }
 
 // Renders every 100th step and checks the agent against the camera's projection.
@@ -67,7 +52,7 @@ class ProjectionCheck : public StepObserver {
       agent_ = mj_name2id(model, mjOBJ_BODY, "agent");
     }
     renderer_->render(model, data, *camera_, "", frame_);
-    const PixelCentre seen = blue_centre(frame_);
+    const testing_support::Centroid seen = blue_centre(frame_);
     const auto expected = renderer_->project(data->xpos + 3 * agent_);
     EXPECT_GT(seen.count, 10) << "step " << step_;
     EXPECT_NEAR(seen.x, expected[0], 2.0) << "step " << step_;

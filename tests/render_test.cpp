@@ -12,6 +12,7 @@
 #include "evodyn/render/png_file.hpp"
 #include "evodyn/render/render_episode.hpp"
 #include "evodyn/render/video_writer.hpp"
+#include "support/pixel_centroid.hpp"
 
 namespace evodyn {
 namespace {
@@ -32,28 +33,11 @@ const char* kScene = R"(
   </worldbody>
 </mujoco>)";
 
-struct Centroid {
-  double x = 0, y = 0;
-  int count = 0;
-};
+using testing_support::Centroid;
 
 // Centre of the pixels that are clearly red (the box; the floor is grey).
 Centroid red_centroid(const RgbImage& image) {
-  Centroid c;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      const std::uint8_t* p = image.row(y) + x * 3;
-      if (p[0] > 100 && p[0] > 2 * p[1] && p[0] > 2 * p[2]) {
-        c.x += x + 0.5;
-        c.y += y + 0.5;
-        ++c.count;
-      }
-    }
-  if (c.count > 0) {
-    c.x /= c.count;
-    c.y /= c.count;
-  }
-  return c;
+  return testing_support::pixel_centroid(image, [](int r, int g, int b) { return r > 100 && r > 2 * g && r > 2 * b; });
 }
 
 double variance(const RgbImage& image) {
