@@ -8,10 +8,13 @@
 # population 500); smaller budgets for a look:
 #   SEEDS="1 2" LEG_TRIALS=10000 WALKER_TRIALS=20000 POP=100 experiments/walker_acceptance.sh
 # Finished runs (result.json present) are reused, so the script can be re-run to add seeds.
+# Run folders are named like experiments/reproduce.py's (NAME-seedN): with OUT=experiments/runs/paper
+# and the paper's budgets, the reproduction reuses these runs and these reuse its runs.
 set -euo pipefail
 
 EVODYN=${EVODYN:-build/bin/evodyn}
 OUT=${OUT:-runs/walker_acceptance}
+LEG_OUT=${LEG_OUT:-$OUT}     # single-leg runs, when their budget differs from the hexapods'
 SEEDS=${SEEDS:-"1 2 3 4 5"}
 MIXED_SEEDS=${MIXED_SEEDS:-"1 2"}
 LEG_TRIALS=${LEG_TRIALS:-80000}
@@ -21,10 +24,11 @@ MUTATION=${MUTATION:-}          # empty: the config's (0.0001)
 THREADS=${THREADS:-2}
 WALK=${WALK:-220}               # time units walked when judging a controller
 PARTS=${PARTS:-"legs walkers"}  # run only some of the experiments; the table needs both
-mkdir -p "$OUT"
+mkdir -p "$OUT" "$LEG_OUT"
 
-evolve() {  # config name, seed, trials
-  local dir="$OUT/$1-s$2"
+evolve() {  # folder of runs, config name, seed, trials
+  local dir="$1/$2-seed$3"
+  shift
   [[ -f "$dir/result.json" ]] && return 0
   local extra=()
   [[ -n "$MUTATION" ]] && extra+=(--set "ga.mutation_rate=$MUTATION")
@@ -33,8 +37,8 @@ evolve() {  # config name, seed, trials
     --set "ga.total_trials=$3" --set "ga.population_size=$POP" "${extra[@]}" >&2
 }
 
-judge() {  # run name, seed: gait of the best genome with and without sensors, as JSON files
-  local dir="$OUT/$1-s$2"
+judge() {  # folder of runs, run name, seed: gait of the best genome with and without sensors, as JSON files
+  local dir="$1/$2-seed$3"
   "$EVODYN" analyze gait --genome "$dir/best.json" --duration "$WALK" --json > "$dir/gait_sensors.json"
   "$EVODYN" analyze gait --genome "$dir/best.json" --duration "$WALK" --lesion --json > "$dir/gait_lesion.json"
 }
@@ -42,29 +46,31 @@ judge() {  # run name, seed: gait of the best genome with and without sensors, a
 if [[ " $PARTS " == *" legs "* ]]; then
   for condition in reflexive cpg mixed; do
     for seed in $SEEDS; do
-      evolve "leg_$condition" "$seed" "$LEG_TRIALS"
-      judge "leg_$condition" "$seed"
+      evolve "$LEG_OUT" "leg_$condition" "$seed" "$LEG_TRIALS"
+      judge "$LEG_OUT" "leg_$condition" "$seed"
     done
   done
 fi
 if [[ " $PARTS " == *" walkers "* ]]; then
   for seed in $SEEDS; do
-    evolve walker_reflexive "$seed" "$WALKER_TRIALS"
-    judge walker_reflexive "$seed"
+    evolve "$OUT" walker_reflexive "$seed" "$WALKER_TRIALS"
+    judge "$OUT" walker_reflexive "$seed"
   done
   for seed in $MIXED_SEEDS; do
-    evolve walker_mixed "$seed" "$WALKER_TRIALS"
-    judge walker_mixed "$seed"
+    evolve "$OUT" walker_mixed "$seed" "$WALKER_TRIALS"
+    judge "$OUT" walker_mixed "$seed"
   done
 fi
 [[ "$PARTS" == "legs walkers" ]] || exit 0
 
-OUT="$OUT" SEEDS="$SEEDS" MIXED_SEEDS="$MIXED_SEEDS" python3 - <<'PY'
+OUT="$OUT" LEG_OUT="$LEG_OUT" SEEDS="$SEEDS" MIXED_SEEDS="$MIXED_SEEDS" python3 - <<'PY'
 import json, os
-out, seeds, mixed_seeds = os.environ["OUT"], os.environ["SEEDS"].split(), os.environ["MIXED_SEEDS"].split()
+out, leg_out = os.environ["OUT"], os.environ["LEG_OUT"]
+seeds, mixed_seeds = os.environ["SEEDS"].split(), os.environ["MIXED_SEEDS"].split()
 
 def load(run, seed, which):
-    with open(f"{out}/{run}-s{seed}/gait_{which}.json") as f:
+    folder = leg_out if run.startswith("leg_") else out
+    with open(f"{folder}/{run}-seed{seed}/gait_{which}.json") as f:
         return json.load(f)
 
 def steps(g):  # swing onsets after the transient

@@ -1,13 +1,12 @@
 #!/usr/bin/env bash
-# Builds the unit tests with sanitizers and runs them: MODE is "address" (ASan+UBSan,
-# into build-asan/) or "thread" (TSan, into build-tsan/). Under TSan, tests given the
-# ctest label "slow" are skipped.
+# Builds the unit tests with sanitizers and runs the whole suite: MODE is "address"
+# (ASan+UBSan with leak detection, into build-asan/) or "thread" (TSan, into build-tsan/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode="${1:-}"
 case "$mode" in
-  address) build=build-asan; skip=() ;;
-  thread) build=build-tsan; skip=(-LE slow) ;;
+  address) build=build-asan ;;
+  thread) build=build-tsan ;;
   *) echo "usage: scripts/sanitize.sh address|thread" >&2; exit 2 ;;
 esac
 bash scripts/install-deps.sh
@@ -19,4 +18,4 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:dete
 export LSAN_OPTIONS="print_suppressions=0$(suppress lsan)"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1$(suppress ubsan)"
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1$(suppress tsan)"
-ctest --test-dir "$build" --output-on-failure -j"$(nproc)" "${skip[@]}"
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)"
