@@ -7,7 +7,9 @@
 #
 # Environment: EVODYN (the CLI, default build/bin/evodyn), OUT (runs folder, default
 # runs/chemotaxis_acceptance), SEEDS (default "1 2 3 4 5"), THREADS (default 2).
-# A seed whose run folder already holds result.json is analysed, not re-run.
+# A seed whose run folder already holds result.json is analysed, not re-run. Folders are named
+# like experiments/reproduce.py's (chemotaxis_standard-seedN): with OUT=experiments/runs/paper
+# the reproduction's three standard runs are seeds 1-3 of this acceptance, and the reverse.
 set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -21,7 +23,7 @@ printf '%-5s %10s %12s %10s %9s %9s %8s %6s\n' seed seconds selected rescored su
 passed=0
 total=0
 for seed in $seeds; do
-  run="$out/seed$seed"
+  run="$out/chemotaxis_standard-seed$seed"
   if [[ ! -f "$run/result.json" ]]; then
     "$evodyn" evolve --config "$repo/configs/chemotaxis.toml" --seed "$seed" --threads "$threads" --out "$run" --quiet
   fi

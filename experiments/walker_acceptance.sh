@@ -15,6 +15,7 @@ set -euo pipefail
 EVODYN=${EVODYN:-build/bin/evodyn}
 OUT=${OUT:-runs/walker_acceptance}
 LEG_OUT=${LEG_OUT:-$OUT}     # single-leg runs, when their budget differs from the hexapods'
+MIXED_OUT=${MIXED_OUT:-$OUT} # mixed hexapod runs, likewise
 SEEDS=${SEEDS:-"1 2 3 4 5"}
 MIXED_SEEDS=${MIXED_SEEDS:-"1 2"}
 LEG_TRIALS=${LEG_TRIALS:-80000}
@@ -24,7 +25,7 @@ MUTATION=${MUTATION:-}          # empty: the config's (0.0001)
 THREADS=${THREADS:-2}
 WALK=${WALK:-220}               # time units walked when judging a controller
 PARTS=${PARTS:-"legs walkers"}  # run only some of the experiments; the table needs both
-mkdir -p "$OUT" "$LEG_OUT"
+mkdir -p "$OUT" "$LEG_OUT" "$MIXED_OUT"
 
 evolve() {  # folder of runs, config name, seed, trials
   local dir="$1/$2-seed$3"
@@ -57,19 +58,19 @@ if [[ " $PARTS " == *" walkers "* ]]; then
     judge "$OUT" walker_reflexive "$seed"
   done
   for seed in $MIXED_SEEDS; do
-    evolve "$OUT" walker_mixed "$seed" "$WALKER_TRIALS"
-    judge "$OUT" walker_mixed "$seed"
+    evolve "$MIXED_OUT" walker_mixed "$seed" "$WALKER_TRIALS"
+    judge "$MIXED_OUT" walker_mixed "$seed"
   done
 fi
 [[ "$PARTS" == "legs walkers" ]] || exit 0
 
-OUT="$OUT" LEG_OUT="$LEG_OUT" SEEDS="$SEEDS" MIXED_SEEDS="$MIXED_SEEDS" python3 - <<'PY'
+OUT="$OUT" LEG_OUT="$LEG_OUT" MIXED_OUT="$MIXED_OUT" SEEDS="$SEEDS" MIXED_SEEDS="$MIXED_SEEDS" python3 - <<'PY'
 import json, os
-out, leg_out = os.environ["OUT"], os.environ["LEG_OUT"]
+out, leg_out, mixed_out = os.environ["OUT"], os.environ["LEG_OUT"], os.environ["MIXED_OUT"]
 seeds, mixed_seeds = os.environ["SEEDS"].split(), os.environ["MIXED_SEEDS"].split()
 
 def load(run, seed, which):
-    folder = leg_out if run.startswith("leg_") else out
+    folder = leg_out if run.startswith("leg_") else mixed_out if run == "walker_mixed" else out
     with open(f"{folder}/{run}-seed{seed}/gait_{which}.json") as f:
         return json.load(f)
 

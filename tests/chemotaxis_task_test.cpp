@@ -2,6 +2,7 @@
 // under fixed motor outputs, mirror symmetry and reproducible scoring.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -182,21 +183,53 @@ TEST(ChemotaxisTask, EvaluateIsDeterministicForASeed) {
   EXPECT_LE(first, task->worst_fitness());
 }
 
-TEST(ChemotaxisTask, DefaultStartsAreFourDiagonalPointsAwayFromThePatch) {
+TEST(ChemotaxisTask, DefaultStartsAlternateCornersAndAxesAndFaceThePatchFromEverySide) {
   const Config config = chemotaxis_config();
   ChemotaxisTask task(config);
-  ASSERT_EQ(task.starts().size(), 4u);
+  ASSERT_EQ(task.starts().size(), 8u);
   const double h = task.agent().arena().half_width;
   const double degree = std::numbers::pi / 180;
-  for (std::size_t k = 0; k < 4; ++k) {
+  for (std::size_t k = 0; k < 8; ++k) {
     const auto& s = task.starts()[k];
-    EXPECT_NEAR(std::abs(s.x), config.get_double("task.start_distance") * h, 1e-9);
-    EXPECT_NEAR(std::abs(s.y), std::abs(s.x), 1e-9);
-    // Headings relative to the patch direction: 20, 110, 200, 290 degrees.
+    if (k % 2 == 0) {  // towards a corner, at 0.85 of the half-diagonal
+      EXPECT_NEAR(std::abs(s.x), 0.85 * h, 1e-9) << k;
+      EXPECT_NEAR(std::abs(s.y), std::abs(s.x), 1e-9) << k;
+    } else {  // on an axis, at 0.5 of the half-diagonal
+      EXPECT_NEAR(std::hypot(s.x, s.y), 0.5 * h * std::numbers::sqrt2, 1e-9) << k;
+      EXPECT_NEAR(std::min(std::abs(s.x), std::abs(s.y)), 0.0, 1e-9) << k;
+    }
+    // Headings relative to the patch direction: 20, 65, 110, ... 335 degrees.
     const double relative = std::remainder(s.heading - std::atan2(-s.y, -s.x), 2 * std::numbers::pi);
-    EXPECT_NEAR(relative, std::remainder((20.0 + 90.0 * k) * degree, 2 * std::numbers::pi), 1e-9) << k;
+    EXPECT_NEAR(relative, std::remainder((20.0 + 45.0 * k) * degree, 2 * std::numbers::pi), 1e-9) << k;
   }
   EXPECT_EQ(task.steps(), 1000);
+}
+
+TEST(ChemotaxisTask, GeneratedStartsBeyondTheArenaAreClampedInside) {
+  Config config = chemotaxis_config();
+  config.set("task.start_distance", std::vector<double>{1.2});
+  ChemotaxisTask task(config);
+  const double limit = task.agent().arena().limit();
+  for (const auto& s : task.starts()) {
+    EXPECT_LE(std::abs(s.x), limit + 1e-12);
+    EXPECT_LE(std::abs(s.y), limit + 1e-12);
+  }
+  EXPECT_NEAR(std::abs(task.starts()[0].x), limit, 1e-12);  // the corner start sits on the clamp
+}
+
+TEST(ChemotaxisTask, AnEmptyStartDistanceListNamesTheKey) {
+  Config config = chemotaxis_config();
+  config.set("task.start_distance", std::vector<double>{});
+  EXPECT_THROW(
+      {
+        try {
+          ChemotaxisTask task(config);
+        } catch (const Error& e) {
+          EXPECT_NE(std::string(e.what()).find("task.start_distance"), std::string::npos);
+          throw;
+        }
+      },
+      Error);
 }
 
 TEST(ChemotaxisTask, MalformedStartsNameTheKey) {

@@ -57,6 +57,11 @@ void expect_consistent_folder(const fs::path& dir, int kill) {
   }
 }
 
+void wait_for_file(const fs::path& path, std::chrono::seconds limit) {
+  const auto give_up = Clock::now() + limit;
+  while (!fs::exists(path) && Clock::now() < give_up) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+}
+
 class KillResume : public evodyn::testing::CliTest {
  protected:
   std::vector<std::string> start_args(const fs::path& out, const std::string& threads) {
@@ -79,10 +84,14 @@ TEST_F(KillResume, FiveKillsAtRandomMomentsChangeNothing) {
   int interrupted = 0;
   for (int kill = 0; kill < kKills; ++kill) {
     // Before the first checkpoint exists there is nothing to resume: the run starts over.
-    const std::vector<std::string> args = fs::exists(dir / "checkpoint.json")
-        ? std::vector<std::string>{"evolve", "--resume", dir.string(), "--threads", "2", "--quiet"}
-        : start_args(dir, "2");
+    const bool resuming = fs::exists(dir / "checkpoint.json");
+    const std::vector<std::string> args =
+        resuming ? std::vector<std::string>{"evolve", "--resume", dir.string(), "--threads", "2", "--quiet"}
+                 : start_args(dir, "2");
     const pid_t pid = evodyn::testing::spawn_cli(args, root_ / "k.out", root_ / "k.err");
+    // A loaded machine can take longer to start the process than a kill's delay: the first
+    // session waits for its first checkpoint, so every kill leaves something to resume.
+    if (!resuming) wait_for_file(dir / "checkpoint.json", std::chrono::seconds(60));
     const double delay = whole_seconds * moments.uniform(0.02, 0.3);
     std::this_thread::sleep_for(std::chrono::duration<double>(delay));
     ::kill(pid, SIGKILL);

@@ -118,8 +118,8 @@ class ChemotaxisTask final : public Task {
 // Declares the task.* keys of the chemotaxis task kind.
 void declare_chemotaxis_keys(Schema& schema);
 // The trial starts of a config: task.starts if given (x, y, heading in degrees, flattened),
-// else task.start_count points on the arena's diagonals (evenly spaced in angle from 45
-// degrees) at task.start_distance of the half-width on each axis; the first heads
+// else task.start_count points evenly spaced in angle from 45 degrees, start k at entry
+// k mod n of task.start_distance (fractions of the half-diagonal); the first heads
 // task.start_heading_offset degrees off the direction of the patch and each next one turns a
 // further 360 / start_count degrees, so some start facing away from the patch (agents
 // evolved only on starts facing the patch fail from behind).

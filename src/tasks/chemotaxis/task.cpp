@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -25,9 +26,11 @@ void declare_chemotaxis_keys(Schema& s) {
          "agent that merely passes the patch at one instant does not score; analyses use the fixed duration", 0, 0.9});
   s.add({"task.starts", T::DoubleList, std::vector<double>{},
          "Explicit trial starts [[x, y, heading_degrees], ...] in px; empty: the diagonal starts below"});
-  s.add({"task.start_count", T::Int, std::int64_t{4}, "Number of generated starts (evenly spaced in angle from 45 degrees)", 1, 1000});
-  s.add({"task.start_distance", T::Double, 0.75,
-         "Generated starts sit at this fraction of the arena half-width (on each axis at the diagonals)", 0, 1.5});
+  s.add({"task.start_count", T::Int, std::int64_t{8}, "Number of generated starts (evenly spaced in angle from 45 degrees)", 1, 1000});
+  s.add({"task.start_distance", T::DoubleList, std::vector<double>{0.85, 0.5},
+         "Distances of the generated starts from the arena centre, as fractions of the half-diagonal; start k "
+         "takes entry k mod n, so [0.85, 0.5] puts starts near the corners and halfway in on the axes (a start "
+         "beyond the arena is clamped inside)", 0, 1.5});
   s.add({"task.start_heading_offset", T::Double, 20.0,
          "Degrees between the first generated start's heading and the direction of the patch; each next start "
          "turns a further 360 / start_count degrees, so the starts face the patch from every side", -360, 360});
@@ -53,11 +56,16 @@ std::vector<ChemotaxisStart> chemotaxis_starts(const Config& config, const Chemo
     return starts;
   }
   const auto count = config.get_int("task.start_count");
-  const double reach = config.get_double("task.start_distance") * arena.half_width * std::numbers::sqrt2;
+  const auto& fractions = config.get_list("task.start_distance");
+  if (fractions.empty()) throw Error(config.source() + ": task.start_distance: must list at least one fraction");
+  const double half_diagonal = arena.half_width * std::numbers::sqrt2;
   const double offset = config.get_double("task.start_heading_offset") * kDegree;
+  const double limit = arena.limit();
   for (std::int64_t k = 0; k < count; ++k) {
     const double angle = std::numbers::pi / 4 + 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(count);
-    ChemotaxisStart start{reach * std::cos(angle), reach * std::sin(angle), 0.0};
+    const double reach = fractions[static_cast<std::size_t>(k) % fractions.size()] * half_diagonal;
+    ChemotaxisStart start{std::clamp(reach * std::cos(angle), -limit, limit),
+                          std::clamp(reach * std::sin(angle), -limit, limit), 0.0};
     const double toward_patch = std::atan2(arena.patch_y - start.y, arena.patch_x - start.x);
     start.heading = toward_patch + offset + 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(count);
     starts.push_back(start);
