@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Chemotaxis acceptance (sections 3 and 4): five seeds of the standard GA with the
 # Appendix settings (configs/chemotaxis.toml, 48,000 trials). A seed passes when its best
-# genome, re-scored over fresh neuron states, has a mean error below 200 px^2 and ends
-# within 20 px of the patch centre from at least 90% of 100 random starts that evolution
-# never saw. Prints one row per seed and the count of passing seeds.
+# genome, scored over 100 fresh neuron-state draws as the paper measures the error (the
+# predetermined starts, trials of exactly T: `evodyn score`), has a mean error below 200 px^2,
+# and ends within 20 px of the patch centre from at least 90% of 100 random starts that
+# evolution never saw. Prints one row per seed and the count of passing seeds; "as evolved"
+# is the run's own re-score, with evolution's trial-length jitter.
 #
 # Environment: EVODYN (the CLI, default build/bin/evodyn), OUT (runs folder, default
 # runs/chemotaxis_acceptance), SEEDS (default "1 2 3 4 5"), THREADS (default 2).
@@ -19,7 +21,7 @@ seeds="${SEEDS:-1 2 3 4 5}"
 threads="${THREADS:-2}"
 mkdir -p "$out"
 
-printf '%-5s %10s %12s %10s %9s %9s %8s %6s\n' seed seconds selected rescored success remains gens pass
+printf '%-5s %9s %10s %11s %9s %9s %9s %6s %6s\n' seed seconds selected "as evolved" error success remains gens pass
 passed=0
 total=0
 for seed in $seeds; do
@@ -28,16 +30,18 @@ for seed in $seeds; do
     "$evodyn" evolve --config "$repo/configs/chemotaxis.toml" --seed "$seed" --threads "$threads" --out "$run" --quiet
   fi
   "$evodyn" analyze behavior --genome "$run/best.json" --starts 100 --seed 1000 --json > "$run/behavior.json"
+  "$evodyn" score --genome "$run/best.json" --draws 100 --seed 1000 --threads "$threads" --json > "$run/score.json"
   seconds=$(jq '.seconds' "$run/result.json")
   selected=$(jq '.best.selected_fitness' "$run/result.json")
   rescored=$(jq '.best.rescored.mean' "$run/result.json")
+  error=$(jq '.mean' "$run/score.json")
   generations=$(jq '.generations' "$run/result.json")
   success=$(jq '.success_fraction' "$run/behavior.json")
   remains=$(jq '.remains_fraction' "$run/behavior.json")
-  verdict=$(jq -n --argjson e "$rescored" --argjson s "$success" 'if $e < 200 and $s >= 0.9 then "yes" else "no" end' -r)
+  verdict=$(jq -n --argjson e "$error" --argjson s "$success" 'if $e < 200 and $s >= 0.9 then "yes" else "no" end' -r)
   [[ "$verdict" == yes ]] && passed=$((passed + 1))
   total=$((total + 1))
-  printf '%-5s %10.0f %12.2f %10.2f %9.2f %9.2f %8s %6s\n' "$seed" "$seconds" "$selected" "$rescored" "$success" \
-    "$remains" "$generations" "$verdict"
+  printf '%-5s %9.0f %10.2f %11.2f %9.2f %9.2f %9.2f %6s %6s\n' "$seed" "$seconds" "$selected" "$rescored" "$error" \
+    "$success" "$remains" "$generations" "$verdict"
 done
 echo "passed $passed of $total seeds (need 4 of 5)"

@@ -194,8 +194,8 @@ TEST(ChemotaxisTask, DefaultStartsAlternateCornersAndAxesAndFaceThePatchFromEver
     if (k % 2 == 0) {  // towards a corner, at 0.85 of the half-diagonal
       EXPECT_NEAR(std::abs(s.x), 0.85 * h, 1e-9) << k;
       EXPECT_NEAR(std::abs(s.y), std::abs(s.x), 1e-9) << k;
-    } else {  // on an axis, at 0.5 of the half-diagonal
-      EXPECT_NEAR(std::hypot(s.x, s.y), 0.5 * h * std::numbers::sqrt2, 1e-9) << k;
+    } else {  // on an axis, at 0.3 of the half-diagonal
+      EXPECT_NEAR(std::hypot(s.x, s.y), 0.3 * h * std::numbers::sqrt2, 1e-9) << k;
       EXPECT_NEAR(std::min(std::abs(s.x), std::abs(s.y)), 0.0, 1e-9) << k;
     }
     // Headings relative to the patch direction: 20, 65, 110, ... 335 degrees.

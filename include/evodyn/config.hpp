@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -23,6 +24,9 @@ struct KeySpec {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   std::vector<std::string> choices;  // allowed strings, empty = any
+  // Set for settings that only shape evolution (such as trial-length jitter): the value a
+  // genome is judged under once evolved (Config::for_scoring).
+  std::optional<Value> scoring_value = std::nullopt;
 };
 
 class Schema {
@@ -64,6 +68,9 @@ class Config {
   const std::string& source() const { return source_; }
   const Schema& schema() const { return schema_; }
   nlohmann::json to_json() const;
+  // This config with every evolution-only key at its scoring value: the task as the paper
+  // measures it (`evodyn score` and the analyses judge genomes this way).
+  Config for_scoring() const;
 
  private:
   Config(Schema schema, std::string source);

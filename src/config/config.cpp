@@ -123,6 +123,13 @@ Config Config::defaults(const std::string& task_name) {
   return config;
 }
 
+Config Config::for_scoring() const {
+  Config scoring = *this;
+  for (const auto& spec : schema_.keys())
+    if (spec.scoring_value) scoring.values_[spec.key] = *spec.scoring_value;
+  return scoring;
+}
+
 Config Config::load_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open config file");

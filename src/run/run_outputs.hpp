@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "evodyn/evaluator.hpp"
 #include "evodyn/ga.hpp"
 #include "evodyn/genome_file.hpp"
+#include "evodyn/rescore.hpp"
 #include "evodyn/run_log.hpp"
 
 namespace evodyn {
@@ -20,13 +20,5 @@ void write_structures(const std::filesystem::path& path, const GeneticAlgorithm&
 // on a log scale when every value is positive.
 void save_fitness_figure(const std::filesystem::path& path, const std::vector<LogRow>& history,
                          const std::string& task_name);
-
-struct Rescore {
-  double mean = 0.0;
-  double std = 0.0;  // sample standard deviation (n - 1)
-  std::int64_t diverged = 0;
-};
-// Scores one genome over `draws` fresh noisy draws, draw k seeded by stream_seed(seed, 0, k).
-Rescore rescore(Evaluator& evaluator, const std::vector<double>& params, std::uint64_t seed, std::int64_t draws);
 
 }  // namespace evodyn

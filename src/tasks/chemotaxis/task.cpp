@@ -23,13 +23,14 @@ void declare_chemotaxis_keys(Schema& s) {
   s.add({"task.duration", T::Double, 100.0, "Time units each trial runs before the distance is taken", 0.1, 1e6});
   s.add({"task.duration_jitter", T::Double, 0.25,
          "Evolution only: each trial's length is drawn uniformly from duration * [1 - jitter, 1 + jitter], so an "
-         "agent that merely passes the patch at one instant does not score; analyses use the fixed duration", 0, 0.9});
+         "agent that merely passes the patch at one instant does not score; `evodyn score` and the analyses use the "
+         "fixed duration", 0, 0.9, {}, Value{0.0}});
   s.add({"task.starts", T::DoubleList, std::vector<double>{},
          "Explicit trial starts [[x, y, heading_degrees], ...] in px; empty: the diagonal starts below"});
   s.add({"task.start_count", T::Int, std::int64_t{8}, "Number of generated starts (evenly spaced in angle from 45 degrees)", 1, 1000});
-  s.add({"task.start_distance", T::DoubleList, std::vector<double>{0.85, 0.5},
+  s.add({"task.start_distance", T::DoubleList, std::vector<double>{0.85, 0.3},
          "Distances of the generated starts from the arena centre, as fractions of the half-diagonal; start k "
-         "takes entry k mod n, so [0.85, 0.5] puts starts near the corners and halfway in on the axes (a start "
+         "takes entry k mod n, so [0.85, 0.3] puts starts near the corners and close in on the axes (a start "
          "beyond the arena is clamped inside)", 0, 1.5});
   s.add({"task.start_heading_offset", T::Double, 20.0,
          "Degrees between the first generated start's heading and the direction of the patch; each next start "

@@ -1,0 +1,61 @@
+// evodyn score: a saved genome's error over many fresh noisy draws (neuron states, leg
+// angles), judged as the paper measures it: evolution-only settings such as trial-length
+// jitter are off unless --as-evolved. The number to quote for an evolved controller.
+#include <cstdio>
+#include <iostream>
+
+#include "command.hpp"
+#include "evodyn/genome_file.hpp"
+#include "evodyn/rescore.hpp"
+#include "evodyn/task.hpp"
+
+namespace evodyn::cli {
+namespace {
+
+CommandRegistrar registrar{"score", "Score a genome over many fresh noisy draws: mean and spread of its error", [](CLI::App& app) {
+  struct Options {
+    std::string genome, model;
+    std::vector<std::string> assignments;
+    std::int64_t draws = 100;
+    std::uint64_t seed = 1;
+    int threads = 0;
+    bool as_evolved = false, json = false;
+  };
+  auto o = std::make_shared<Options>();
+  app.add_option("--genome", o->genome, "Genome file (best.json, or one record of structures.json saved alone)")->required();
+  app.add_option("--draws", o->draws, "Fresh draws to average over")->check(CLI::Range(1, 100000000));
+  app.add_option("--seed", o->seed, "Seed of the draws (draw k uses stream k of this seed)");
+  app.add_option("--threads", o->threads, "Worker threads (0: one per core); the result does not depend on it");
+  app.add_option("--model", o->model, "Score on another MJCF world or body");
+  app.add_option("--set", o->assignments, "Override a config key of the genome's experiment: KEY=VALUE");
+  app.add_flag("--as-evolved", o->as_evolved,
+               "Keep evolution-only settings (e.g. task.duration_jitter) as the run had them");
+  app.add_flag("--json", o->json, "Print as JSON");
+  return CommandRun([o] {
+    GenomeRecord genome = read_genome_file(o->genome);
+    Config config = o->as_evolved ? genome.config : genome.config.for_scoring();
+    for (const auto& a : o->assignments) config.set_from_string(a);
+    if (!o->model.empty()) config.set("task.model", o->model);
+    const auto probe = make_task(config);
+    if (probe->parameters().size() != genome.parameters.size())
+      throw Error(o->genome + ": " + std::to_string(genome.parameters.size()) + " parameters, but the task takes " +
+                  std::to_string(probe->parameters().size()));
+    const auto evaluator = make_evaluator([config] { return make_task(config); }, o->threads);
+    const Rescore r = rescore(*evaluator, genome.parameters, o->seed, o->draws);
+    if (o->json) {
+      nlohmann::json j = {{"genome", o->genome}, {"task", config.task_name()}, {"as_evolved", o->as_evolved},
+                          {"draws", o->draws}, {"seed", o->seed}, {"mean", r.mean}, {"std", r.std},
+                          {"diverged", r.diverged}, {"single_draw", genome.fitness}};
+      if (config.schema().find("task.model")) j["model"] = config.get_string("task.model");
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::printf("%s: error %.6g +- %.6g over %lld draws%s (single draw during evolution: %.6g)\n",
+                  o->genome.c_str(), r.mean, r.std, static_cast<long long>(o->draws),
+                  o->as_evolved ? ", as evolved" : "", genome.fitness);
+    }
+    return 0;
+  });
+}};
+
+}  // namespace
+}  // namespace evodyn::cli

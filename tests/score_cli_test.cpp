@@ -1,0 +1,99 @@
+// `evodyn score` re-scores a saved genome as the paper measures it (evolution-only settings
+// off), the same whatever the thread count, and refuses bad requests in one line.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "evodyn/atomic_file.hpp"
+#include "evodyn/genome_file.hpp"
+#include "evodyn/rescore.hpp"
+#include "evodyn/task.hpp"
+#include "support/cli_runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using evodyn::Config;
+
+class ScoreCli : public evodyn::testing::CliTest {
+ protected:
+  // A random chemotaxis genome on short trials, so that a score takes milliseconds.
+  fs::path write_genome() {
+    evodyn::GenomeRecord genome{Config::defaults("chemotaxis")};
+    genome.config.set("task.duration", 4.0);
+    genome.config.set("task.duration_jitter", 0.5);
+    const auto task = evodyn::make_task(genome.config);
+    const evodyn::Encoding encoding = evodyn::make_encoding(genome.config, *task);
+    evodyn::Rng rng(12);
+    genome.bits.resize(encoding.bit_count());
+    for (auto& b : genome.bits) b = rng.bit();
+    genome.parameters = encoding.decode(genome.bits);
+    genome.fitness = 123.0;
+    const fs::path path = root_ / "best.json";
+    evodyn::write_file_atomically(path, evodyn::genome_to_json(genome).dump());
+    return path;
+  }
+
+  nlohmann::json score(const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"score", "--genome", (root_ / "best.json").string(), "--json"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto outcome = run(args);
+    EXPECT_EQ(outcome.status, 0) << outcome.err;
+    return nlohmann::json::parse(outcome.out);
+  }
+};
+
+TEST(ScoringConfig, TurnsOffTrialLengthJitterAndKeepsEverythingElse) {
+  Config config = Config::defaults("chemotaxis");
+  config.set("task.duration_jitter", 0.3);
+  config.set("task.duration", 80.0);
+  const Config scoring = config.for_scoring();
+  EXPECT_EQ(scoring.get_double("task.duration_jitter"), 0.0);
+  EXPECT_EQ(scoring.get_double("task.duration"), 80.0);
+  EXPECT_EQ(scoring.to_json().size(), config.to_json().size());
+  EXPECT_EQ(config.get_double("task.duration_jitter"), 0.3);  // the original is untouched
+}
+
+TEST_F(ScoreCli, ScoresAtTheFixedDurationUnlessAskedForTheEvolvedSettings) {
+  const fs::path path = write_genome();
+  const auto exact = score({"--draws", "40", "--seed", "5", "--threads", "1"});
+  const auto evolved = score({"--draws", "40", "--seed", "5", "--threads", "1", "--as-evolved"});
+
+  // The same numbers as re-scoring in-process on the config as the paper measures it.
+  const evodyn::GenomeRecord genome = evodyn::read_genome_file(path);
+  for (const bool as_evolved : {false, true}) {
+    const Config config = as_evolved ? genome.config : genome.config.for_scoring();
+    const auto evaluator = evodyn::make_evaluator([config] { return evodyn::make_task(config); }, 1);
+    const evodyn::Rescore r = evodyn::rescore(*evaluator, genome.parameters, 5, 40);
+    const auto& cli = as_evolved ? evolved : exact;
+    EXPECT_EQ(cli["mean"].get<double>(), r.mean) << as_evolved;
+    EXPECT_EQ(cli["std"].get<double>(), r.std) << as_evolved;
+  }
+  EXPECT_NE(exact["mean"].get<double>(), evolved["mean"].get<double>());  // jitter changes the trials
+  EXPECT_EQ(exact["draws"], 40);
+  EXPECT_EQ(exact["single_draw"].get<double>(), 123.0);
+  EXPECT_EQ(exact["model"], "chemotaxis.xml");
+}
+
+TEST_F(ScoreCli, TheThreadCountDoesNotChangeTheScore) {
+  write_genome();
+  const auto one = score({"--draws", "30", "--threads", "1"});
+  const auto two = score({"--draws", "30", "--threads", "2"});
+  EXPECT_EQ(one["mean"].get<double>(), two["mean"].get<double>());
+  EXPECT_EQ(one["std"].get<double>(), two["std"].get<double>());
+}
+
+TEST_F(ScoreCli, BadRequestsAreOneLineErrors) {
+  const fs::path path = write_genome();
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"score", "--genome", (root_ / "missing.json").string()},
+        std::vector<std::string>{"score", "--genome", path.string(), "--draws", "0"},
+        std::vector<std::string>{"score", "--genome", path.string(), "--set", "task.no_such_key=1"}}) {
+    const auto outcome = run(args);
+    EXPECT_NE(outcome.status, 0) << args.back();
+    EXPECT_EQ(std::count(outcome.err.begin(), outcome.err.end(), '\n'), 1) << outcome.err;
+    EXPECT_TRUE(outcome.out.empty());
+  }
+}
+
+}  // namespace
