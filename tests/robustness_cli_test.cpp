@@ -238,6 +238,15 @@ TEST_F(Robustness, BadCommandLinesAreRefusedInOneLine) {
   }
 }
 
+TEST_F(Robustness, BadScoreRequestsAreRefusedInOneLine) {
+  const std::string genome = (paused_run() / "best.json").string();
+  const std::string absent = (root_ / "absent.json").string();
+  expect_rejected("score: genome missing", {"score", "--genome", absent}, {absent});
+  expect_rejected("score: no draws", {"score", "--genome", genome, "--draws", "0"}, {"--draws"});
+  expect_rejected("score: unknown key", {"score", "--genome", genome, "--set", "task.no_such_key=1"},
+                  {"task.no_such_key"});
+}
+
 TEST_F(Robustness, AnUnwritableOutputFolderIsRefusedNamingIt) {
   const fs::path file = write("plain_file", "not a folder");
   const fs::path inside = file / "run";

@@ -1,8 +1,6 @@
 // `evodyn score` re-scores a saved genome as the paper measures it (evolution-only settings
-// off), the same whatever the thread count, and refuses bad requests in one line.
+// off), the same whatever the thread count. Its bad requests are in robustness_cli_test.
 #include <gtest/gtest.h>
-
-#include <algorithm>
 
 #include "evodyn/atomic_file.hpp"
 #include "evodyn/genome_file.hpp"
@@ -81,19 +79,6 @@ TEST_F(ScoreCli, TheThreadCountDoesNotChangeTheScore) {
   const auto two = score({"--draws", "30", "--threads", "2"});
   EXPECT_EQ(one["mean"].get<double>(), two["mean"].get<double>());
   EXPECT_EQ(one["std"].get<double>(), two["std"].get<double>());
-}
-
-TEST_F(ScoreCli, BadRequestsAreOneLineErrors) {
-  const fs::path path = write_genome();
-  for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"score", "--genome", (root_ / "missing.json").string()},
-        std::vector<std::string>{"score", "--genome", path.string(), "--draws", "0"},
-        std::vector<std::string>{"score", "--genome", path.string(), "--set", "task.no_such_key=1"}}) {
-    const auto outcome = run(args);
-    EXPECT_NE(outcome.status, 0) << args.back();
-    EXPECT_EQ(std::count(outcome.err.begin(), outcome.err.end(), '\n'), 1) << outcome.err;
-    EXPECT_TRUE(outcome.out.empty());
-  }
 }
 
 }  // namespace
