@@ -1,6 +1,6 @@
 // Cost of the chemotaxis simulation: a raw mj_step of the world, a raw mj_step plus a
 // 6-neuron CTRNN step, the full control step (sensing + CTRNN + ctrl + mj_step + arena
-// clamp), and whole evaluations (4 trials of 1000 steps). The full step should cost at
+// clamp), and whole evaluations (the default 8 trials of 1000 steps). The full step should cost at
 // most 1.3x the raw mj_step + CTRNN step.
 #include <benchmark/benchmark.h>
 
