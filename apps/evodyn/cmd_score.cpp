@@ -36,10 +36,6 @@ CommandRegistrar registrar{"score", "Score a genome over many fresh noisy draws:
     Config config = o->as_evolved ? genome.config : genome.config.for_scoring();
     for (const auto& a : o->assignments) config.set_from_string(a);
     if (!o->model.empty()) config.set("task.model", o->model);
-    const auto probe = make_task(config);
-    if (probe->parameters().size() != genome.parameters.size())
-      throw Error(o->genome + ": " + std::to_string(genome.parameters.size()) + " parameters, but the task takes " +
-                  std::to_string(probe->parameters().size()));
     const auto evaluator = make_evaluator([config] { return make_task(config); }, o->threads);
     const Rescore r = rescore(*evaluator, genome.parameters, o->seed, o->draws);
     if (o->json) {

@@ -69,7 +69,7 @@ class Config {
   const Schema& schema() const { return schema_; }
   nlohmann::json to_json() const;
   // This config with every evolution-only key at its scoring value: the task as the paper
-  // measures it (`evodyn score` and the analyses judge genomes this way).
+  // measures it (`evodyn score` judges genomes this way).
   Config for_scoring() const;
 
  private:
