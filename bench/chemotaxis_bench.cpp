@@ -1,4 +1,5 @@
-// Cost of the chemotaxis simulation: a raw mj_step of the world, a raw mj_step plus a
+// Cost of the chemotaxis simulation: a raw mj_step of the world as simulated (without its
+// display-only geoms) and of the whole file, a raw mj_step plus a
 // 6-neuron CTRNN step, the full control step (sensing + CTRNN + ctrl + mj_step + arena
 // clamp), and whole evaluations (the default 8 trials of 1000 steps). The full step should cost at
 // most 1.3x the raw mj_step + CTRNN step.
@@ -17,8 +18,7 @@ std::vector<double> random_parameters(const Config& config, const Task& task) {
   return encoding.decode(bits);
 }
 
-void BM_RawMjStep(benchmark::State& state) {
-  const ModelPtr model = load_model("chemotaxis.xml");
+void raw_steps(benchmark::State& state, const ModelPtr& model) {
   const DataPtr data = make_data(model.get());
   data->ctrl[0] = 0.6;
   data->ctrl[1] = 0.5;
@@ -29,14 +29,19 @@ void BM_RawMjStep(benchmark::State& state) {
     if (data->qpos[0] > 100) data->qpos[0] = -100;
   }
 }
+
+void BM_RawMjStep(benchmark::State& state) { raw_steps(state, load_simulation_model("chemotaxis.xml")); }
 BENCHMARK(BM_RawMjStep);
+
+void BM_RawMjStepWithDisplayGeoms(benchmark::State& state) { raw_steps(state, load_model("chemotaxis.xml")); }
+BENCHMARK(BM_RawMjStepWithDisplayGeoms);
 
 void BM_RawMjStepPlusCtrnn(benchmark::State& state) {
   const Config config = Config::defaults("chemotaxis");
   ChemotaxisTask task(config);
   Ctrnn net;
   build_chemotaxis_network(ChemotaxisArchitecture::Bilateral6, random_parameters(config, task), net);
-  const ModelPtr model = load_model("chemotaxis.xml");
+  const ModelPtr model = load_simulation_model("chemotaxis.xml");
   const DataPtr data = make_data(model.get());
   for (auto _ : state) {
     net.step(0.1);

@@ -4,8 +4,8 @@
 # genome, scored over 100 fresh neuron-state draws as the paper measures the error (the
 # predetermined starts, trials of exactly T: `evodyn score`), has a mean error below 200 px^2,
 # and ends within 20 px of the patch centre from at least 90% of 100 random starts that
-# evolution never saw. Prints one row per seed and the count of passing seeds; "as evolved"
-# is the run's own re-score, with evolution's trial-length jitter.
+# evolution never saw. Prints one row per seed and the count of passing seeds; "re-scored" is
+# the run's own re-score (the same measure over the run's draws, which chose best.json).
 #
 # Environment: EVODYN (the CLI, default build/bin/evodyn), OUT (runs folder, default
 # runs/chemotaxis_acceptance), SEEDS (default "1 2 3 4 5"), THREADS (default 2).
@@ -21,7 +21,7 @@ seeds="${SEEDS:-1 2 3 4 5}"
 threads="${THREADS:-2}"
 mkdir -p "$out"
 
-printf '%-5s %9s %10s %11s %9s %9s %9s %6s %6s\n' seed seconds selected "as evolved" error success remains gens pass
+printf '%-5s %9s %10s %11s %9s %9s %9s %6s %6s\n' seed seconds selected "re-scored" error success remains gens pass
 passed=0
 total=0
 for seed in $seeds; do

@@ -14,6 +14,10 @@
   Boundary rule: the task clamps the agent's centre to stay one body radius inside the
   arena's half-width (the walls drawn here are for the eye only; contacts are disabled).
 
+  Geoms in group 2 are display-only: the simulation loads this file without them, so a step
+  does not pay for their positions, and the renderer draws them. The "body" geom stays: its
+  radius is the agent's.
+
   Task numbers read by the code (<custom>):
     arena_half_width  half the side of the square arena, px
     patch_x, patch_y  centre of the food patch, px (the chemical source)
@@ -26,9 +30,10 @@
 <mujoco model="chemotaxis">
   <compiler angle="radian" inertiafromgeom="false"/>
   <option timestep="0.1" integrator="Euler" gravity="0 0 0">
-    <flag contact="disable"/>
+    <flag contact="disable" constraint="disable"/>
   </option>
-  <!-- No contacts or constraints: a tiny mjData (the default would take ~14 MB). -->
+  <!-- No contacts or constraints (and the constraint stage skipped): a tiny mjData (the
+       default would take ~14 MB). -->
   <size njmax="10" nconmax="5" nstack="2000"/>
 
   <custom>
@@ -49,12 +54,12 @@
 
   <worldbody>
     <light pos="0 0 400" dir="0 0 -1" directional="true"/>
-    <geom name="floor" type="plane" size="217.5 217.5 1" rgba="0.93 0.93 0.88 1"/>
-    <geom name="patch" type="cylinder" pos="0 0 0.05" size="10 0.05" rgba="0.2 0.7 0.2 1"/>
-    <geom name="wall_east" type="box" pos="218.5 0 2" size="1 219.5 2" rgba="0.35 0.35 0.35 1"/>
-    <geom name="wall_west" type="box" pos="-218.5 0 2" size="1 219.5 2" rgba="0.35 0.35 0.35 1"/>
-    <geom name="wall_north" type="box" pos="0 218.5 2" size="219.5 1 2" rgba="0.35 0.35 0.35 1"/>
-    <geom name="wall_south" type="box" pos="0 -218.5 2" size="219.5 1 2" rgba="0.35 0.35 0.35 1"/>
+    <geom name="floor" group="2" type="plane" size="217.5 217.5 1" rgba="0.93 0.93 0.88 1"/>
+    <geom name="patch" group="2" type="cylinder" pos="0 0 0.05" size="10 0.05" rgba="0.2 0.7 0.2 1"/>
+    <geom name="wall_east" group="2" type="box" pos="218.5 0 2" size="1 219.5 2" rgba="0.35 0.35 0.35 1"/>
+    <geom name="wall_west" group="2" type="box" pos="-218.5 0 2" size="1 219.5 2" rgba="0.35 0.35 0.35 1"/>
+    <geom name="wall_north" group="2" type="box" pos="0 218.5 2" size="219.5 1 2" rgba="0.35 0.35 0.35 1"/>
+    <geom name="wall_south" group="2" type="box" pos="0 -218.5 2" size="219.5 1 2" rgba="0.35 0.35 0.35 1"/>
 
     <body name="agent" pos="0 0 1">
       <joint name="x" type="slide" axis="1 0 0" damping="1"/>
@@ -63,7 +68,7 @@
       <!-- Mass 0.001 (a 5 px disc): inertial time constants of 0.001-0.002 time units. -->
       <inertial pos="0 0 0" mass="0.001" diaginertia="0.00625 0.00625 0.0125"/>
       <geom name="body" type="cylinder" size="5 1" rgba="0.15 0.35 0.85 1"/>
-      <geom name="heading_marker" type="box" pos="3 0 1.1" size="2 0.6 0.2" rgba="1 1 1 1"/>
+      <geom name="heading_marker" group="2" type="box" pos="3 0 1.1" size="2 0.6 0.2" rgba="1 1 1 1"/>
       <site name="sensor_left" pos="3.5355339 3.5355339 1"/>
       <site name="sensor_right" pos="3.5355339 -3.5355339 1"/>
       <site name="sensor_front" pos="5 0 1"/>

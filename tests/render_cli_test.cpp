@@ -52,6 +52,7 @@ class ProjectionCheck : public StepObserver {
       agent_ = mj_name2id(model, mjOBJ_BODY, "agent");
     }
     renderer_->render(model, data, *camera_, "", frame_);
+    if (step_ == 1) patch_colour_ = pixel_at_patch_centre(model);
     const testing_support::Centroid seen = blue_centre(frame_);
     const auto expected = renderer_->project(data->xpos + 3 * agent_);
     EXPECT_GT(seen.count, 10) << "step " << step_;
@@ -60,8 +61,16 @@ class ProjectionCheck : public StepObserver {
     track_.push_back({data->xpos[3 * agent_], data->xpos[3 * agent_ + 1], seen.x, seen.y});
   }
   std::vector<std::array<double, 4>> track_;  // world x, y; pixel x, y
+  std::array<int, 3> patch_colour_{};            // first frame, where the patch centre projects
 
  private:
+  std::array<int, 3> pixel_at_patch_centre(const mjModel* model) const {
+    const double centre[3] = {custom_numeric(model, "patch_x", 0), custom_numeric(model, "patch_y", 0), 0.1};
+    const auto p = renderer_->project(centre);
+    const std::uint8_t* px = frame_.row(static_cast<int>(p[1])) + 3 * static_cast<int>(p[0]);
+    return {px[0], px[1], px[2]};
+  }
+
   std::unique_ptr<OffscreenRenderer> renderer_;
   std::unique_ptr<SceneCamera> camera_;
   RgbImage frame_;
@@ -82,6 +91,10 @@ TEST(RenderChemotaxis, AgentIsDrawnWhereTheSimulationPutsIt) {
   ASSERT_GT(std::hypot(world_dx, world_dy), 50.0) << "the hand-made controller must move the agent";
   EXPECT_GT((last[2] - first[2]) * world_dx, 0.0);
   EXPECT_LT((last[3] - first[3]) * world_dy, 0.0);
+  // The simulation drops the display-only geoms; the frames must still show them.
+  const auto [r, g, b] = check.patch_colour_;
+  EXPECT_GT(g, r + 40) << "the food patch is not drawn";
+  EXPECT_GT(g, b + 40) << "the food patch is not drawn";
 }
 
 struct CliResult {

@@ -25,7 +25,18 @@ std::size_t mujoco_warning_count();
 // Resolves a model path: as given if it exists, else relative to the shipped mjcf/ folder.
 std::filesystem::path resolve_model_path(const std::string& path);
 ModelPtr load_model(const std::string& path);
-ModelPtr load_model_from_string(const std::string& xml, const std::string& name);
+// Compiles MJCF text; `name` labels errors. MuJoCo sees the text as the file `as_file`, so
+// includes and assets resolve relative to that file's folder.
+ModelPtr load_model_from_string(const std::string& xml, const std::string& name,
+                                const std::filesystem::path& as_file = "model.xml");
+
+// Geoms of this group are display-only, MuJoCo's usual convention for visual geoms:
+// floors, walls and markers that never collide and carry no mass.
+inline constexpr int kDisplayGeomGroup = 2;
+// The model at `path` without its display-only geoms (those with an explicit
+// group="2"): a simulation that never looks at them skips their kinematics every step,
+// while the renderer draws the full model from load_model.
+ModelPtr load_simulation_model(const std::string& path);
 ModelPtr copy_model(const mjModel* model);
 DataPtr make_data(const mjModel* model);
 

@@ -103,7 +103,7 @@ class EvolutionRun {
 
   // The best single draw of a noisy search is mostly luck: re-score the best few saved
   // structures over fresh draws and keep the one with the lowest mean.
-  std::size_t choose_final(std::vector<double>& means) const {
+  std::size_t choose_final(Evaluator& scoring, std::vector<double>& means) const {
     const auto& saved = ga_.saved_structures();
     const auto count = std::min<std::size_t>(saved.size(), static_cast<std::size_t>(config_.get_int("run.final_candidates")));
     if (count <= 1) return 0;
@@ -111,7 +111,7 @@ class EvolutionRun {
     const auto draws = config_.get_int("run.selection_draws");
     std::size_t chosen = 0;
     for (std::size_t k = 0; k < count; ++k) {
-      means.push_back(rescore(*evaluator_, saved[k].parameters, seed, draws).mean);
+      means.push_back(rescore(scoring, saved[k].parameters, seed, draws).mean);
       if (means[k] < means[chosen]) chosen = k;
     }
     return chosen;
@@ -119,8 +119,11 @@ class EvolutionRun {
 
   RunSummary finish() {
     RunSummary s = summary(true);
+    // Candidates are chosen and re-scored as `evodyn score` judges a genome: with the
+    // evolution-only keys (such as trial-length jitter) at their scoring values.
+    const auto scoring = make_evaluator([config = config_.for_scoring()] { return make_task(config); }, threads_);
     std::vector<double> candidate_means;
-    const std::size_t chosen = choose_final(candidate_means);
+    const std::size_t chosen = choose_final(*scoring, candidate_means);
     GenomeRecord best = ga_.saved_structures().empty()
                             ? best_record()
                             : genome_record(ga_.saved_structures()[chosen], ga_.encoding(), genome_config());
@@ -130,7 +133,7 @@ class EvolutionRun {
     nlohmann::json rescored = nullptr;
     if (draws > 0) {
       const auto seed = static_cast<std::uint64_t>(config_.get_int("run.seed")) ^ kRescoreSalt;
-      const Rescore r = rescore(*evaluator_, best.parameters, seed, draws);
+      const Rescore r = rescore(*scoring, best.parameters, seed, draws);
       best.rescored_mean = s.rescored_mean = r.mean;
       best.rescored_std = s.rescored_std = r.std;
       best.rescore_draws = s.rescore_draws = draws;

@@ -48,11 +48,11 @@ ModelPtr load_model(const std::string& path) {
   return ModelPtr(m);
 }
 
-ModelPtr load_model_from_string(const std::string& xml, const std::string& name) {
+ModelPtr load_model_from_string(const std::string& xml, const std::string& name, const std::filesystem::path& as_file) {
   install_mujoco_handlers();
   auto vfs = std::make_unique<mjVFS>();  // ~2 MB: never on the stack
   mj_defaultVFS(vfs.get());
-  const std::string file = "model.xml";
+  const std::string file = as_file.string();
   if (mj_makeEmptyFileVFS(vfs.get(), file.c_str(), static_cast<int>(xml.size())) != 0)
     throw Error(name + ": cannot stage the model in MuJoCo's virtual file system");
   const int index = mj_findFileVFS(vfs.get(), file.c_str());

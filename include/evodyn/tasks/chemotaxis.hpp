@@ -9,6 +9,8 @@
 // feed the intensities to the sensory neurons, Euler-step the CTRNN, write the motor
 // outputs to ctrl, mj_step2 (integrate), clamp the centre inside the arena. Sensing and
 // integration therefore see the same state; mj_step1 + mj_step2 is exactly mj_step.
+// The simulated model is the MJCF without its display-only geoms (load_simulation_model);
+// observers are shown the full model.
 #include <span>
 #include <vector>
 
@@ -65,12 +67,19 @@ class ChemotaxisAgent {
   // Intensity read by sensor k at the last step.
   double sensor_intensity(int k) const { return intensity_[k]; }
   const Ctrnn& network() const { return network_; }
+  // The simulated model (no display-only geoms) and its state.
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
+  // Shows `observer` the present state on the full MJCF, display-only geoms included
+  // (loaded on first use, so evaluations never pay for it).
+  void show(StepObserver& observer, double time);
 
  private:
+  std::string model_path_;
   ModelPtr model_;
   DataPtr data_;
+  ModelPtr display_model_;
+  DataPtr display_data_;
   ChemotaxisArena arena_;
   ChemicalField field_;
   SensorModel sensor_;

@@ -59,7 +59,8 @@ ChemotaxisAgent::ChemotaxisAgent(const Config& config)
     : architecture_(parse_chemotaxis_architecture(config.get_string("task.architecture"))),
       layout_(&chemotaxis_layout(architecture_)) {
   const std::string& path = config.get_string("task.model");
-  model_ = load_model(path);
+  model_path_ = path;
+  model_ = load_simulation_model(path);
   check_body_plan(model_.get(), path);
   data_ = make_data(model_.get());
   arena_ = read_arena(model_.get(), path);
@@ -114,6 +115,22 @@ void ChemotaxisAgent::step() {
       d->qvel[axis] = 0.0;
     }
   }
+}
+
+void ChemotaxisAgent::show(StepObserver& observer, double time) {
+  if (!display_model_) {
+    display_model_ = load_model(model_path_);
+    display_data_ = make_data(display_model_.get());
+  }
+  const mjModel* m = display_model_.get();
+  mjData* shown = display_data_.get();
+  // Display-only geoms add no joints, actuators or state: the state copies across as it is.
+  mju_copy(shown->qpos, data_->qpos, m->nq);
+  mju_copy(shown->qvel, data_->qvel, m->nv);
+  mju_copy(shown->ctrl, data_->ctrl, m->nu);
+  shown->time = data_->time;
+  mj_kinematics(m, shown);
+  observer.on_step(m, shown, time);
 }
 
 void ChemotaxisAgent::check_finite() const {

@@ -112,7 +112,7 @@ double ChemotaxisTask::run_trial(const ChemotaxisStart& start, Rng& rng, int ste
   const double dt = agent_.dt();
   for (int s = 1; s <= steps; ++s) {
     agent_.step();
-    if (observer) observer->on_step(agent_.model(), agent_.data(), s * dt);
+    if (observer) agent_.show(*observer, s * dt);
   }
   agent_.check_finite();
   return agent_.distance_to_patch();
