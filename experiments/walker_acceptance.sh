@@ -4,6 +4,11 @@
 # scratch (how many reach a statically stable tripod at >= 70% of the best speed seen);
 # mixed hexapods walked with and without sensors. Prints one table.
 #
+# Each controller is walked WALKS times (default 20) from fresh random leg angles and neuron
+# states (`evodyn analyze gait --walks`): one walk's verdict can be luck. A hexapod seed
+# reaches a statically stable tripod when at least half of its walks are tripods without a
+# fall and its mean speed over the walks is at least 70% of the best seed's.
+#
 # Defaults are the paper's budgets (80,000 trials per leg run, 100,000 per hexapod run,
 # population 500); smaller budgets for a look:
 #   SEEDS="1 2" LEG_TRIALS=10000 WALKER_TRIALS=20000 POP=100 experiments/walker_acceptance.sh
@@ -24,6 +29,7 @@ POP=${POP:-500}
 MUTATION=${MUTATION:-}          # empty: the config's (0.0001)
 THREADS=${THREADS:-2}
 WALK=${WALK:-220}               # time units walked when judging a controller
+WALKS=${WALKS:-20}              # walks from fresh starts per controller
 PARTS=${PARTS:-"legs walkers"}  # run only some of the experiments; the table needs both
 mkdir -p "$OUT" "$LEG_OUT" "$MIXED_OUT"
 
@@ -40,8 +46,8 @@ evolve() {  # folder of runs, config name, seed, trials
 
 judge() {  # folder of runs, run name, seed: gait of the best genome with and without sensors, as JSON files
   local dir="$1/$2-seed$3"
-  "$EVODYN" analyze gait --genome "$dir/best.json" --duration "$WALK" --json > "$dir/gait_sensors.json"
-  "$EVODYN" analyze gait --genome "$dir/best.json" --duration "$WALK" --lesion --json > "$dir/gait_lesion.json"
+  "$EVODYN" analyze gait --genome "$dir/best.json" --duration "$WALK" --walks "$WALKS" --json > "$dir/gait_sensors.json"
+  "$EVODYN" analyze gait --genome "$dir/best.json" --duration "$WALK" --walks "$WALKS" --lesion --json > "$dir/gait_lesion.json"
 }
 
 if [[ " $PARTS " == *" legs "* ]]; then
@@ -80,14 +86,20 @@ def steps(g):  # swing onsets after the transient
 def rhythmic(g):  # keeps stepping after the transient: at least three swings per leg
     return steps(g) >= 3
 
+def walks(g):  # the tally over all walks; a file from a single walk counts as one
+    return g.get("walks") or {"count": 1, "stable_tripod": int(bool(g.get("tripod")) and g.get("falls", 1) == 0),
+                              "speed": {"mean": g["speed"]}}
+
 print(f"{'run':<24}{'seed':>5}{'distance':>10}{'speed':>8}{'steps':>6}{'stable%':>8}"
-      f"{'tripod':>7}{'lesion dist':>12}{'lesion steps':>13}")
-def row(run, seed, a, b):
+      f"{'tripod':>7}{'lesion dist':>12}{'lesion steps':>13}{'mean speed':>11}{'stable tripods':>15}")
+def row(run, seed, a, b):  # the first walk, then the tally over all walks
     stable = a.get("stable_fraction")
     tripod = a.get("tripod")
+    w = walks(a)
     print(f"{run:<24}{seed:>5}{a['distance']:>10.1f}{a['speed']:>8.3f}{steps(a):>6}"
           f"{(100 * stable if stable is not None else float('nan')):>8.1f}"
-          f"{('-' if tripod is None else 'yes' if tripod else 'no'):>7}{b['distance']:>12.1f}{steps(b):>13}")
+          f"{('-' if tripod is None else 'yes' if tripod else 'no'):>7}{b['distance']:>12.1f}{steps(b):>13}"
+          f"{w['speed']['mean']:>11.3f}{str(w['stable_tripod']) + ' of ' + str(w['count']):>15}")
 
 summary = []
 for condition in ["reflexive", "cpg", "mixed"]:
@@ -107,11 +119,11 @@ summary.append(f"CPG legs without sensor: {sum(map(rhythmic, cpgs))} of {len(see
 
 walkers = [(s, load("walker_reflexive", s, "sensors"), load("walker_reflexive", s, "lesion")) for s in seeds]
 for s, a, b in walkers: row("walker_reflexive", s, a, b)
-best = max(a["speed"] for _, a, _ in walkers)
+best = max(walks(a)["speed"]["mean"] for _, a, _ in walkers)
 good = [s for s, a, _ in walkers
-        if a.get("tripod") and a.get("falls", 1) == 0 and a["speed"] >= 0.7 * best]
-summary.append(f"hexapod with sensors: {len(good)} of {len(seeds)} seeds reach a statically stable tripod "
-               f"at >= 70% of the best speed seen ({best:.3f}); seeds {' '.join(good) or '-'}")
+        if 2 * walks(a)["stable_tripod"] >= walks(a)["count"] and walks(a)["speed"]["mean"] >= 0.7 * best]
+summary.append(f"hexapod with sensors: {len(good)} of {len(seeds)} seeds reach a statically stable tripod in at least "
+               f"half their walks, at >= 70% of the best mean speed seen ({best:.3f}); seeds {' '.join(good) or '-'}")
 mixed = [(s, load("walker_mixed", s, "sensors"), load("walker_mixed", s, "lesion")) for s in mixed_seeds]
 for s, a, b in mixed: row("walker_mixed", s, a, b)
 both = sum(rhythmic(a) and rhythmic(b) and a["speed"] > 0 and b["speed"] > 0 for _, a, b in mixed)

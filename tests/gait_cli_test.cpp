@@ -79,6 +79,26 @@ TEST_F(GaitCli, AnalyzeGaitPrintsTheAgreedJson) {
             r.out);
 }
 
+TEST_F(GaitCli, ManyWalksReportTheFirstAndTallyAll) {
+  const fs::path genome = random_walker_genome();
+  const std::string walk = "analyze gait --genome " + genome.string() + " --duration 30 --seed 4 --json";
+  const Result one = run_cli(walk);
+  const Result many = run_cli(walk + " --walks 4");
+  ASSERT_EQ(many.status, 0) << many.out;
+  auto j = nlohmann::json::parse(many.out);
+  const auto tally = j["walks"];
+  EXPECT_EQ(tally["count"], 4);
+  EXPECT_LE(tally["stable_tripod"].get<int>(), std::min(tally["tripod"].get<int>(), tally["without_falls"].get<int>()));
+  EXPECT_LE(tally["speed"]["min"].get<double>(), j["speed"].get<double>());
+  EXPECT_GE(tally["speed"]["max"].get<double>(), j["speed"].get<double>());
+  EXPECT_LT(tally["speed"]["min"].get<double>(), tally["speed"]["max"].get<double>()) << "the walks must differ";
+  j.erase("walks");
+  EXPECT_EQ(j, nlohmann::json::parse(one.out)) << "the first of many walks is the single walk";
+  const Result none = run_cli(walk + " --walks 0");
+  EXPECT_NE(none.status, 0);
+  EXPECT_EQ(none.out.rfind("evodyn: error: --walks", 0), 0u) << none.out;
+}
+
 TEST_F(GaitCli, AnalyzeGaitWalksAGeneratedBody) {
   const fs::path genome = random_walker_genome();
   const fs::path body = dir_ / "eight.xml";

@@ -1,10 +1,12 @@
-// evodyn analyze gait: walk a saved walker (or leg) genome once and report its gait:
-// speed, stepping frequency, duty factor, phases relative to L1 and the tripod verdict.
+// evodyn analyze gait: walk a saved walker (or leg) genome and report its gait: speed,
+// stepping frequency, duty factor, phases relative to L1 and the tripod verdict of the
+// first walk, and with --walks N how often N walks from fresh starts were stable tripods.
 #include <cstdio>
 #include <iostream>
 
 #include "command.hpp"
 #include "evodyn/analysis/gait.hpp"
+#include "evodyn/analysis/gait_tally.hpp"
 #include "evodyn/genome_file.hpp"
 #include "evodyn/tasks/walker_task.hpp"
 
@@ -36,7 +38,13 @@ void print_table(const GaitSummary& s) {
   std::fflush(stdout);
 }
 
-CommandRegistrar registrar{"analyze gait", "Walk a walker genome once and report speed, stepping, phases and the tripod verdict", [](CLI::App& app) {
+void print_tally(const GaitTally& t) {
+  std::cout << "\n" << t.walks << " walks from fresh starts: stable tripod in " << t.stable_tripods << ", tripod in "
+            << t.tripods << ", no falls in " << t.without_falls << "; speed " << fixed(t.speed_mean, 4) << " ("
+            << fixed(t.speed_min, 4) << " .. " << fixed(t.speed_max, 4) << ")\n";
+}
+
+CommandRegistrar registrar{"analyze gait", "Walk a walker genome and report speed, stepping, phases and the tripod verdict", [](CLI::App& app) {
   struct Options {
     std::string genome, model, diagram;
     std::vector<std::string> assignments;
@@ -44,6 +52,7 @@ CommandRegistrar registrar{"analyze gait", "Walk a walker genome once and report
     std::optional<double> transient;
     double tolerance = 0.1;
     std::uint64_t seed = 1;
+    int walks = 1;
     bool lesion = false, json = false;
   };
   auto o = std::make_shared<Options>();
@@ -53,6 +62,8 @@ CommandRegistrar registrar{"analyze gait", "Walk a walker genome once and report
   app.add_option("--transient", o->transient, "Time units skipped before the gait is measured (default: a quarter of the walk)");
   app.add_option("--tolerance", o->tolerance, "Tripod tolerance, in cycles");
   app.add_option("--seed", o->seed, "Seed of the start (leg angles, neuron states)");
+  app.add_option("--walks", o->walks, "Also walk N times in all (the first is the walk reported) and count the stable tripods")
+      ->check(CLI::Range(1, 100000));
   app.add_flag("--lesion", o->lesion, "Remove the leg-angle sensors");
   app.add_option("--diagram", o->diagram, "Also draw the gait diagram (Fig. 13) into this PNG");
   app.add_option("--set", o->assignments, "Override a config key of the genome's experiment: KEY=VALUE");
@@ -66,11 +77,18 @@ CommandRegistrar registrar{"analyze gait", "Walk a walker genome once and report
     if (!o->model.empty()) genome.config.set("task.model", o->model);
     const double duration = o->duration > 0.0 ? o->duration : genome.config.get_double("task.duration");
 
-    // The stream of `evodyn replay --seed S`'s first walk, so both show the same walk.
-    Rng rng(stream_seed(o->seed, 0, 0));
-    const WalkRecording walk = record_walk(genome.config, genome.parameters, rng, o->lesion, duration);
+    // Walk k draws from the stream of `evodyn replay --seed S`'s walk k, so both show the same walks.
     const GaitOptions options{.transient = o->transient.value_or(0.25 * duration), .tripod_tolerance = o->tolerance};
-    const GaitSummary summary = analyze_gait(walk.gait, options);
+    std::vector<GaitSummary> summaries;
+    std::optional<WalkRecording> first;
+    for (int k = 0; k < o->walks; ++k) {
+      Rng rng(stream_seed(o->seed, 0, static_cast<std::uint64_t>(k)));
+      WalkRecording walk = record_walk(genome.config, genome.parameters, rng, o->lesion, duration);
+      summaries.push_back(analyze_gait(walk.gait, options));
+      if (k == 0) first = std::move(walk);
+    }
+    const WalkRecording& walk = *first;
+    const GaitSummary& summary = summaries.front();
     if (!o->diagram.empty())
       save_gait_diagram(walk.gait, o->diagram, std::string(walk.sensors ? "with" : "without") + " sensors");
 
@@ -83,11 +101,13 @@ CommandRegistrar registrar{"analyze gait", "Walk a walker genome once and report
       j["transient"] = options.transient;
       j["sensors"] = walk.sensors;
       j["distance"] = walk.distance;
+      if (o->walks > 1) j["walks"] = tally_to_json(tally_gaits(summaries));
       std::cout << j.dump(2) << "\n";
     } else {
       std::cout << "genome          " << o->genome << "\nsensors         " << (walk.sensors ? "on" : "off")
                 << "\ndistance        " << fixed(walk.distance, 3) << " in " << duration << " time units\n";
       print_table(summary);
+      if (o->walks > 1) print_tally(tally_gaits(summaries));
     }
     return 0;
   });

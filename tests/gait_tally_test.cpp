@@ -1,0 +1,39 @@
+// Tallying many walks of one controller: the counts keep tripod, falls and both apart.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "evodyn/analysis/gait_tally.hpp"
+#include "evodyn/error.hpp"
+
+namespace evodyn {
+namespace {
+
+GaitSummary walk(double speed, std::optional<bool> tripod, std::optional<int> falls) {
+  GaitSummary s;
+  s.speed = speed;
+  s.tripod = tripod;
+  s.falls = falls;
+  return s;
+}
+
+TEST(GaitTally, CountsTripodsFallsAndStableTripodsSeparately) {
+  const std::vector<GaitSummary> walks{walk(2.0, true, 0), walk(1.0, true, 3), walk(1.5, false, 0),
+                                       walk(0.5, std::nullopt, std::nullopt)};
+  const GaitTally t = tally_gaits(walks);
+  EXPECT_EQ(t.walks, 4);
+  EXPECT_EQ(t.tripods, 2);
+  EXPECT_EQ(t.without_falls, 2);
+  EXPECT_EQ(t.stable_tripods, 1);
+  EXPECT_DOUBLE_EQ(t.speed_mean, 1.25);
+  EXPECT_DOUBLE_EQ(t.speed_min, 0.5);
+  EXPECT_DOUBLE_EQ(t.speed_max, 2.0);
+  const auto j = tally_to_json(t);
+  EXPECT_EQ(j["stable_tripod"], 1);
+  EXPECT_DOUBLE_EQ(j["speed"]["mean"].get<double>(), 1.25);
+}
+
+TEST(GaitTally, NoWalksIsAnError) { EXPECT_THROW(tally_gaits({}), Error); }
+
+}  // namespace
+}  // namespace evodyn
