@@ -99,7 +99,7 @@ def row(run, seed, a, b):  # the first walk, then the tally over all walks
     print(f"{run:<24}{seed:>5}{a['distance']:>10.1f}{a['speed']:>8.3f}{steps(a):>6}"
           f"{(100 * stable if stable is not None else float('nan')):>8.1f}"
           f"{('-' if tripod is None else 'yes' if tripod else 'no'):>7}{b['distance']:>12.1f}{steps(b):>13}"
-          f"{w['speed']['mean']:>11.3f}{str(w['stable_tripod']) + ' of ' + str(w['count']):>15}")
+          f"{w['speed']['mean']:>11.3f}{'-' if tripod is None else str(w['stable_tripod']) + ' of ' + str(w['count']):>15}")
 
 summary = []
 for condition in ["reflexive", "cpg", "mixed"]:
