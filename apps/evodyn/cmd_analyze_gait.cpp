@@ -62,7 +62,7 @@ CommandRegistrar registrar{"analyze gait", "Walk a walker genome and report spee
   app.add_option("--transient", o->transient, "Time units skipped before the gait is measured (default: a quarter of the walk)");
   app.add_option("--tolerance", o->tolerance, "Tripod tolerance, in cycles");
   app.add_option("--seed", o->seed, "Seed of the start (leg angles, neuron states)");
-  app.add_option("--walks", o->walks, "Also walk N times in all (the first is the walk reported) and count the stable tripods")
+  app.add_option("--walks", o->walks, "Walk N times from fresh starts: the first is reported, all N are tallied (stable tripods, falls, speed)")
       ->check(CLI::Range(1, 100000));
   app.add_flag("--lesion", o->lesion, "Remove the leg-angle sensors");
   app.add_option("--diagram", o->diagram, "Also draw the gait diagram (Fig. 13) into this PNG");
