@@ -21,7 +21,8 @@ EVODYN=${EVODYN:-build/bin/evodyn}
 OUT=${OUT:-runs/walker_acceptance}
 LEG_OUT=${LEG_OUT:-$OUT}     # single-leg runs, when their budget differs from the hexapods'
 MIXED_OUT=${MIXED_OUT:-$OUT} # mixed hexapod runs, likewise
-SEEDS=${SEEDS-"1 2 3 4 5"}      # an empty list runs none
+SEEDS=${SEEDS-"1 2 3 4 5"}      # hexapod seeds; an empty list runs none
+LEG_SEEDS=${LEG_SEEDS-$SEEDS}   # single-leg seeds (fresh hexapod seeds can reuse legs 1-5)
 MIXED_SEEDS=${MIXED_SEEDS-"1 2"}
 LEG_TRIALS=${LEG_TRIALS:-80000}
 WALKER_TRIALS=${WALKER_TRIALS:-100000}
@@ -52,7 +53,7 @@ judge() {  # folder of runs, run name, seed: gait of the best genome with and wi
 
 if [[ " $PARTS " == *" legs "* ]]; then
   for condition in reflexive cpg mixed; do
-    for seed in $SEEDS; do
+    for seed in $LEG_SEEDS; do
       evolve "$LEG_OUT" "leg_$condition" "$seed" "$LEG_TRIALS"
       judge "$LEG_OUT" "leg_$condition" "$seed"
     done
@@ -70,10 +71,12 @@ if [[ " $PARTS " == *" walkers "* ]]; then
 fi
 [[ "$PARTS" == "legs walkers" ]] || exit 0
 
-OUT="$OUT" LEG_OUT="$LEG_OUT" MIXED_OUT="$MIXED_OUT" SEEDS="$SEEDS" MIXED_SEEDS="$MIXED_SEEDS" python3 - <<'PY'
+OUT="$OUT" LEG_OUT="$LEG_OUT" MIXED_OUT="$MIXED_OUT" SEEDS="$SEEDS" LEG_SEEDS="$LEG_SEEDS" MIXED_SEEDS="$MIXED_SEEDS" \
+  python3 - <<'PY'
 import json, os
 out, leg_out, mixed_out = os.environ["OUT"], os.environ["LEG_OUT"], os.environ["MIXED_OUT"]
-seeds, mixed_seeds = os.environ["SEEDS"].split(), os.environ["MIXED_SEEDS"].split()
+seeds, leg_seeds = os.environ["SEEDS"].split(), os.environ["LEG_SEEDS"].split()
+mixed_seeds = os.environ["MIXED_SEEDS"].split()
 
 def load(run, seed, which):
     folder = leg_out if run.startswith("leg_") else mixed_out if run == "walker_mixed" else out
@@ -105,17 +108,17 @@ summary = []
 for condition in ["reflexive", "cpg", "mixed"]:
     run = f"leg_{condition}"
     ok = 0
-    for s in seeds:
+    for s in leg_seeds:
         a, b = load(run, s, "sensors"), load(run, s, "lesion")
         row(run, s, a, b)
         ok += {"reflexive": rhythmic(a), "cpg": rhythmic(b), "mixed": rhythmic(a) and rhythmic(b)}[condition]
     where = {"reflexive": "with the sensor", "cpg": "without the sensor", "mixed": "both with and without the sensor"}
-    summary.append(f"single leg {condition}: {ok} of {len(seeds)} seeds step rhythmically ({where[condition]})")
-reflex = [(s, load("leg_reflexive", s, "sensors"), load("leg_reflexive", s, "lesion")) for s in seeds]
+    summary.append(f"single leg {condition}: {ok} of {len(leg_seeds)} seeds step rhythmically ({where[condition]})")
+reflex = [(s, load("leg_reflexive", s, "sensors"), load("leg_reflexive", s, "lesion")) for s in leg_seeds]
 stops = sum(rhythmic(a) and not rhythmic(b) for _, a, b in reflex)
-summary.append(f"lesion of reflexive legs: {stops} of {len(seeds)} step with the sensor and stop without it")
-cpgs = [load("leg_cpg", s, "lesion") for s in seeds]
-summary.append(f"CPG legs without sensor: {sum(map(rhythmic, cpgs))} of {len(seeds)} keep stepping")
+summary.append(f"lesion of reflexive legs: {stops} of {len(leg_seeds)} step with the sensor and stop without it")
+cpgs = [load("leg_cpg", s, "lesion") for s in leg_seeds]
+summary.append(f"CPG legs without sensor: {sum(map(rhythmic, cpgs))} of {len(leg_seeds)} keep stepping")
 
 walkers = [(s, load("walker_reflexive", s, "sensors"), load("walker_reflexive", s, "lesion")) for s in seeds]
 for s, a, b in walkers: row("walker_reflexive", s, a, b)
