@@ -123,10 +123,38 @@ TEST(GaitAnalysis, PhasesJitteringAroundZeroAverageToZeroNotOneHalf) {
 
 TEST(GaitAnalysis, TripodToleranceIsApplied) {
   std::map<std::string, double> shifted = kTripod;
-  shifted["R2"] = 0.08;
+  shifted["R2"] = 0.16;  // the best-fitting tripod sits halfway: every leg within 0.08 of it
   SyntheticGait gait{shifted};
   EXPECT_TRUE(*analyze_gait(gait.trace(), {.tripod_tolerance = 0.1}).tripod);
   EXPECT_FALSE(*analyze_gait(gait.trace(), {.tripod_tolerance = 0.05}).tripod);
+}
+
+TEST(GaitAnalysis, TripodVerdictDoesNotDependOnWhereL1LiftsInTheTriple) {
+  // Within each triple the legs lift in a rear-to-front wave spanning 0.12 cycles, with
+  // L1 last (against L1 the rear legs are 0.12 off) or in the middle: both are the same
+  // tripod, 0.06 from the best-fitting pattern.
+  SyntheticGait l1_last{{{"L3", -0.12}, {"R2", -0.06}, {"L1", 0.0}, {"R3", 0.38}, {"L2", 0.44}, {"R1", 0.5}}};
+  SyntheticGait l1_middle{{{"L3", -0.06}, {"R2", 0.0}, {"L1", 0.0}, {"R3", 0.44}, {"L2", 0.5}, {"R1", 0.56}}};
+  for (const SyntheticGait& gait : {l1_last, l1_middle}) {
+    const GaitSummary s = analyze_gait(gait.trace());
+    ASSERT_TRUE(s.tripod_deviation.has_value());
+    EXPECT_NEAR(*s.tripod_deviation, 0.06, 1e-9);
+    EXPECT_TRUE(*s.tripod);
+  }
+  EXPECT_NEAR(*analyze_gait(SyntheticGait{kTripod}.trace()).tripod_deviation, 0.0, 1e-9);
+  // The wave stretched to 0.24 cycles is 0.12 from any tripod.
+  SyntheticGait stretched{{{"L3", -0.24}, {"R2", -0.12}, {"L1", 0.0}, {"R3", 0.26}, {"L2", 0.38}, {"R1", 0.5}}};
+  EXPECT_NEAR(*analyze_gait(stretched.trace()).tripod_deviation, 0.12, 1e-9);
+  EXPECT_FALSE(*analyze_gait(stretched.trace()).tripod);
+}
+
+TEST(GaitAnalysis, WaveGaitIsFarFromEveryTripod) {
+  // Back-to-front waves, sides half a cycle apart. Offsets from the tripod targets:
+  // L3 1/3, L2 1/6, L1 0, R3 0, R2 5/6, R1 2/3; the largest gap between them is 1/3, so
+  // the shortest arc holding them spans 2/3 and the nearest tripod is 1/3 away.
+  SyntheticGait gait{{{"L3", 1.0 / 3}, {"L2", 2.0 / 3}, {"L1", 0.0}, {"R3", 0.5}, {"R2", 5.0 / 6}, {"R1", 1.0 / 6}}};
+  gait.period = 90;
+  EXPECT_NEAR(*analyze_gait(gait.trace()).tripod_deviation, 1.0 / 3, 1e-9);
 }
 
 TEST(GaitAnalysis, NoSteppingGivesZeroFrequencyAndNoPhases) {
@@ -182,7 +210,8 @@ TEST(GaitAnalysis, StabilityFractionAndFallsAreCounted) {
 TEST(GaitAnalysis, JsonCarriesTheAgreedKeys) {
   SyntheticGait gait{kTripod};
   const nlohmann::json j = gait_to_json(analyze_gait(gait.trace()));
-  for (const char* key : {"speed", "step_frequency", "duty_factor", "phases", "tripod", "tripod_tolerance"})
+  for (const char* key : {"speed", "step_frequency", "duty_factor", "phases", "tripod", "tripod_tolerance",
+                          "tripod_deviation"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["phases"].size(), 6u);
   EXPECT_NEAR(j["phases"]["L2"].get<double>(), 0.5, 1e-9);

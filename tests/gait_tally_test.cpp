@@ -33,6 +33,18 @@ TEST(GaitTally, CountsTripodsFallsAndStableTripodsSeparately) {
   EXPECT_DOUBLE_EQ(j["speed"]["mean"].get<double>(), 1.25);
 }
 
+TEST(GaitTally, TripodDeviationIsAveragedOverTheWalksThatDefineIt) {
+  std::vector<GaitSummary> walks{walk(2.0, true, 0), walk(1.0, false, 0), walk(1.0, std::nullopt, 0)};
+  walks[0].tripod_deviation = 0.02;
+  walks[1].tripod_deviation = 0.12;
+  const GaitTally t = tally_gaits(walks);
+  EXPECT_EQ(t.with_tripod_deviation, 2);
+  EXPECT_DOUBLE_EQ(t.tripod_deviation_mean, 0.07);
+  EXPECT_DOUBLE_EQ(t.tripod_deviation_max, 0.12);
+  EXPECT_DOUBLE_EQ(tally_to_json(t)["tripod_deviation"]["max"].get<double>(), 0.12);
+  EXPECT_TRUE(tally_to_json(tally_gaits(std::vector<GaitSummary>{walk(1.0, std::nullopt, 0)}))["tripod_deviation"].is_null());
+}
+
 TEST(GaitTally, NoWalksIsAnError) { EXPECT_THROW(tally_gaits({}), Error); }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // evodyn analyze gait: walk a saved walker (or leg) genome and report its gait: speed,
-// stepping frequency, duty factor, phases relative to L1 and the tripod verdict of the
-// first walk, and with --walks N how often N walks from fresh starts were stable tripods.
+// stepping frequency, duty factor, phases relative to L1, the tripod verdict and the
+// distance from the best-fitting tripod of the first walk, and with --walks N how often N walks from fresh starts were stable tripods.
 #include <cstdio>
 #include <iostream>
 
@@ -26,6 +26,8 @@ void print_table(const GaitSummary& s) {
             << "duty factor     " << fixed(s.duty_factor, 3) << "\n"
             << "tripod          " << (s.tripod ? (*s.tripod ? "yes" : "no") : "n/a (not six legs)")
             << "  (tolerance " << s.tripod_tolerance << " cycle)\n";
+  if (s.tripod_deviation)
+    std::cout << "tripod deviation " << fixed(*s.tripod_deviation, 3) << " cycle from the best-fitting tripod\n";
   if (s.stable_fraction)
     std::cout << "stable          " << fixed(100.0 * *s.stable_fraction, 1) << "% of the time, " << *s.falls
               << " falls\n";
@@ -41,7 +43,11 @@ void print_table(const GaitSummary& s) {
 void print_tally(const GaitTally& t) {
   std::cout << "\n" << t.walks << " walks from fresh starts: stable tripod in " << t.stable_tripods << ", tripod in "
             << t.tripods << ", no falls in " << t.without_falls << "; speed " << fixed(t.speed_mean, 4) << " ("
-            << fixed(t.speed_min, 4) << " .. " << fixed(t.speed_max, 4) << ")\n";
+            << fixed(t.speed_min, 4) << " .. " << fixed(t.speed_max, 4) << ")";
+  if (t.with_tripod_deviation > 0)
+    std::cout << "; tripod deviation " << fixed(t.tripod_deviation_mean, 3) << " (max "
+              << fixed(t.tripod_deviation_max, 3) << ")";
+  std::cout << "\n";
 }
 
 CommandRegistrar registrar{"analyze gait", "Walk a walker genome and report speed, stepping, phases and the tripod verdict", [](CLI::App& app) {

@@ -53,12 +53,6 @@ double wrap_phase(double phase) {
   return phase >= 1.0 ? 0.0 : phase;
 }
 
-// Circular distance between two phases, in cycles (0 .. 0.5).
-double phase_distance(double a, double b) {
-  const double d = wrap_phase(a - b);
-  return std::min(d, 1.0 - d);
-}
-
 struct PhaseEstimate {
   double mean;
   double spread;
@@ -96,17 +90,47 @@ std::size_t reference_leg(const std::vector<std::string>& legs) {
 }
 
 // The tripod gait: L1, R2, L3 together, R1, L2, R3 half a cycle later.
-std::optional<bool> is_tripod(const std::vector<LegGait>& legs, double tolerance) {
+const std::vector<std::pair<std::string, double>>& tripod_targets() {
   static const std::vector<std::pair<std::string, double>> targets{
       {"L1", 0.0}, {"R2", 0.0}, {"L3", 0.0}, {"R1", 0.5}, {"L2", 0.5}, {"R3", 0.5}};
-  if (legs.size() != targets.size()) return std::nullopt;
-  bool tripod = true;
-  for (const auto& [label, target] : targets) {
-    const auto it = std::find_if(legs.begin(), legs.end(), [&wanted = label](const LegGait& g) { return g.label == wanted; });
-    if (it == legs.end()) return std::nullopt;
-    if (!it->phase || phase_distance(*it->phase, target) > tolerance || *it->phase_spread > tolerance) tripod = false;
+  return targets;
+}
+
+const LegGait* find_leg(const std::vector<LegGait>& legs, const std::string& label) {
+  const auto it = std::find_if(legs.begin(), legs.end(), [&](const LegGait& g) { return g.label == label; });
+  return it == legs.end() ? nullptr : &*it;
+}
+
+// Each leg's offset from its tripod target lies on the circle of phases; the best common
+// phase is the middle of the shortest arc holding every offset, and the deviation is half
+// that arc. Measured this way, a tripod whose legs lift in a small rear-to-front wave is
+// near 0 even when L1, the phase reference, lifts at one end of the wave.
+bool has_tripod_legs(const std::vector<LegGait>& legs) {
+  return legs.size() == tripod_targets().size() &&
+         std::all_of(tripod_targets().begin(), tripod_targets().end(),
+                     [&](const auto& target) { return find_leg(legs, target.first) != nullptr; });
+}
+
+std::optional<double> tripod_deviation(const std::vector<LegGait>& legs) {
+  if (!has_tripod_legs(legs)) return std::nullopt;
+  std::vector<double> offsets;
+  for (const auto& [label, target] : tripod_targets()) {
+    const LegGait* g = find_leg(legs, label);
+    if (!g->phase) return std::nullopt;
+    offsets.push_back(wrap_phase(*g->phase - target));
   }
-  return tripod;
+  std::sort(offsets.begin(), offsets.end());
+  double largest_gap = offsets.front() + 1.0 - offsets.back();
+  for (std::size_t i = 1; i < offsets.size(); ++i) largest_gap = std::max(largest_gap, offsets[i] - offsets[i - 1]);
+  return 0.5 * (1.0 - largest_gap);
+}
+
+// "L1, R2, L3 in phase, anti-phase to R1, L2, R3": every leg within the tolerance of one
+// common tripod pattern, each phase steady from cycle to cycle within it too.
+std::optional<bool> is_tripod(const std::vector<LegGait>& legs, std::optional<double> deviation, double tolerance) {
+  if (!has_tripod_legs(legs)) return std::nullopt;
+  if (!deviation || *deviation > tolerance) return false;
+  return std::all_of(legs.begin(), legs.end(), [&](const LegGait& g) { return *g.phase_spread <= tolerance; });
 }
 
 }  // namespace
@@ -161,7 +185,8 @@ GaitSummary analyze_gait(const GaitTrace& trace, const GaitOptions& options) {
   }
   summary.step_frequency /= static_cast<double>(trace.legs.size());
   summary.duty_factor /= static_cast<double>(trace.legs.size());
-  summary.tripod = is_tripod(summary.legs, options.tripod_tolerance);
+  summary.tripod_deviation = tripod_deviation(summary.legs);
+  summary.tripod = is_tripod(summary.legs, summary.tripod_deviation, options.tripod_tolerance);
 
   if (!trace.stable.empty()) {
     std::size_t stable = 0;
@@ -184,6 +209,7 @@ nlohmann::json gait_to_json(const GaitSummary& summary) {
   j["duty_factor"] = summary.duty_factor;
   j["tripod"] = optional(summary.tripod);
   j["tripod_tolerance"] = summary.tripod_tolerance;
+  j["tripod_deviation"] = optional(summary.tripod_deviation);
   j["window"] = {summary.start_time, summary.end_time};
   j["stable_fraction"] = optional(summary.stable_fraction);
   j["falls"] = optional(summary.falls);

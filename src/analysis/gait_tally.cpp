@@ -11,7 +11,7 @@ GaitTally tally_gaits(std::span<const GaitSummary> walks) {
   GaitTally t;
   t.walks = static_cast<int>(walks.size());
   t.speed_min = t.speed_max = walks.front().speed;
-  double sum = 0.0;
+  double sum = 0.0, deviation_sum = 0.0;
   for (const GaitSummary& w : walks) {
     const bool tripod = w.tripod.value_or(false);
     const bool no_falls = w.falls.has_value() && *w.falls == 0;
@@ -21,17 +21,27 @@ GaitTally tally_gaits(std::span<const GaitSummary> walks) {
     sum += w.speed;
     t.speed_min = std::min(t.speed_min, w.speed);
     t.speed_max = std::max(t.speed_max, w.speed);
+    if (w.tripod_deviation) {
+      ++t.with_tripod_deviation;
+      deviation_sum += *w.tripod_deviation;
+      t.tripod_deviation_max = std::max(t.tripod_deviation_max, *w.tripod_deviation);
+    }
   }
   t.speed_mean = sum / t.walks;
+  if (t.with_tripod_deviation > 0) t.tripod_deviation_mean = deviation_sum / t.with_tripod_deviation;
   return t;
 }
 
 nlohmann::json tally_to_json(const GaitTally& t) {
-  return {{"count", t.walks},
-          {"tripod", t.tripods},
-          {"without_falls", t.without_falls},
-          {"stable_tripod", t.stable_tripods},
-          {"speed", {{"mean", t.speed_mean}, {"min", t.speed_min}, {"max", t.speed_max}}}};
+  nlohmann::json j{{"count", t.walks},
+                   {"tripod", t.tripods},
+                   {"without_falls", t.without_falls},
+                   {"stable_tripod", t.stable_tripods},
+                   {"speed", {{"mean", t.speed_mean}, {"min", t.speed_min}, {"max", t.speed_max}}}};
+  j["tripod_deviation"] = t.with_tripod_deviation == 0
+                              ? nlohmann::json(nullptr)
+                              : nlohmann::json{{"mean", t.tripod_deviation_mean}, {"max", t.tripod_deviation_max}};
+  return j;
 }
 
 }  // namespace evodyn

@@ -30,9 +30,10 @@ struct GaitOptions {
   // Time skipped at the start of the trace, so the transient from random leg
   // angles and neuron states does not blur the steady gait.
   double transient = 0.0;
-  // Largest circular distance, in cycles, between a leg's phase and its tripod
-  // target (0 for L1, R2, L3; 0.5 for R1, L2, R3), and largest cycle-to-cycle
-  // spread (circular standard deviation) of that phase.
+  // Largest circular distance, in cycles, between a leg's phase and the best-fitting
+  // tripod pattern (L1, R2, L3 at one phase, R1, L2, R3 half a cycle later; see
+  // GaitSummary::tripod_deviation), and largest cycle-to-cycle spread (circular
+  // standard deviation) of a leg's phase.
   double tripod_tolerance = 0.1;
 };
 
@@ -56,6 +57,11 @@ struct GaitSummary {
   // Only defined for six legs labelled L1..L3, R1..R3; null otherwise.
   std::optional<bool> tripod;
   double tripod_tolerance = 0.1;
+  // How far the gait is from a tripod: the largest distance, in cycles, of a leg's phase
+  // from the best-fitting tripod pattern (0 for a perfect tripod, at most 5/12). No leg
+  // is the reference, so a tripod with a small wave inside each triple is near 0
+  // wherever L1 lifts in the wave. Null when the tripod verdict is, or a leg has no phase.
+  std::optional<double> tripod_deviation;
   std::optional<double> stable_fraction;  // fraction of samples statically stable
   std::optional<int> falls;               // stable -> unstable transitions
 };
@@ -65,7 +71,8 @@ struct GaitSummary {
 GaitSummary analyze_gait(const GaitTrace& trace, const GaitOptions& options = {});
 
 // The summary as JSON: speed, step_frequency, duty_factor (mean), phases (leg ->
-// phase or null), tripod (bool or null), tripod_tolerance, and per-leg details.
+// phase or null), tripod (bool or null), tripod_tolerance, tripod_deviation (or null),
+// and per-leg details.
 nlohmann::json gait_to_json(const GaitSummary& summary);
 
 // Fig. 13: one row per leg in trace order (first on top), a black bar for every
