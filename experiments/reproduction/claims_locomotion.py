@@ -150,7 +150,7 @@ def tripod(study):
               for name, t in traces]
     figures.save(study.figure("fig_walker_gaits.png"), panels, columns=2, width=1000, row_height=220)
     numbers = table(WALK_HEADER, rows) + ["", f"Tripod: the share of {len(GAIT_SEEDS)} random starts whose "
-                                              "phases match the tripod within 0.1 cycle (`evodyn analyze gait`)."]
+                                              "phases are within 0.1 cycle of the best-fitting tripod pattern (`evodyn analyze gait`)."]
     verdict = decide(all(tripods), sum(tripods) >= len(tripods) / 2)
     why = f"{sum(tripods)} of {len(tripods)} walkers evolved from scratch walk in a tripod gait"
     return Finding(verdict, why + ".", numbers, ["fig_walker_gaits.png"])
@@ -248,8 +248,8 @@ CLAIMS = [
     Claim("All hexapods converge on the tripod gait", SECTION,
           "In all 11 trials, the GA converged on controllers that generated a pattern of leg movements known as the "
           "tripod gait.",
-          f"A walker walks in a tripod if most of {len(GAIT_SEEDS)} random starts match the tripod phases within "
-          "0.1 cycle. Reproduced if every walker evolved from scratch (with, without and mixed sensors) does; "
+          f"A walker walks in a tripod if most of {len(GAIT_SEEDS)} random starts put every leg within 0.1 cycle "
+          "of the best-fitting tripod pattern. Reproduced if every walker evolved from scratch (with, without and mixed sensors) does; "
           "partly if at least half do; otherwise not.", tuple(WALKERS.values()), tripod),
     Claim("Removing the sensors of a reflexive walker severely degrades it", SECTION,
           "removal of the sensors from a locomotion controller evolved with access to a sensory signal resulted in "
