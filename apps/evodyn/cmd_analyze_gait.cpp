@@ -1,6 +1,7 @@
 // evodyn analyze gait: walk a saved walker (or leg) genome and report its gait: speed,
 // stepping frequency, duty factor, phases relative to L1, the tripod verdict and the
-// distance from the best-fitting tripod of the first walk, and with --walks N how often N walks from fresh starts were stable tripods.
+// distance from the best-fitting tripod of the first walk, and with --walks N how often
+// N walks from fresh starts were stable tripods.
 #include <cstdio>
 #include <iostream>
 

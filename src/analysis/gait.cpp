@@ -101,16 +101,16 @@ const LegGait* find_leg(const std::vector<LegGait>& legs, const std::string& lab
   return it == legs.end() ? nullptr : &*it;
 }
 
-// Each leg's offset from its tripod target lies on the circle of phases; the best common
-// phase is the middle of the shortest arc holding every offset, and the deviation is half
-// that arc. Measured this way, a tripod whose legs lift in a small rear-to-front wave is
-// near 0 even when L1, the phase reference, lifts at one end of the wave.
 bool has_tripod_legs(const std::vector<LegGait>& legs) {
   return legs.size() == tripod_targets().size() &&
          std::all_of(tripod_targets().begin(), tripod_targets().end(),
                      [&](const auto& target) { return find_leg(legs, target.first) != nullptr; });
 }
 
+// Each leg's offset from its tripod target lies on the circle of phases; the best common
+// phase is the middle of the shortest arc holding every offset, and the deviation is half
+// that arc. Measured this way, a tripod whose legs lift in a small rear-to-front wave is
+// near 0 even when L1, the phase reference, lifts at one end of the wave.
 std::optional<double> tripod_deviation(const std::vector<LegGait>& legs) {
   if (!has_tripod_legs(legs)) return std::nullopt;
   std::vector<double> offsets;
