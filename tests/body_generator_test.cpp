@@ -109,7 +109,8 @@ TEST_F(BodyGenerator, LongerLegsReachFurtherAndStillEvaluate) {
 
 TEST_F(BodyGenerator, ShippedValuesRegenerateTheShippedInsect) {
   const InsectVariation same{.legs_per_side = 3, .leg_length = 15.0, .hip_spacing = 12.5, .hip_width = 10.0,
-                             .torso_mass = 1.0, .foot_mass = 0.044, .hip_range = 0.5235987756};
+                             .torso_mass = 1.0, .velocity_decay = 0.5, .foot_mass = 0.044,
+                             .hip_range = 0.5235987756};
   const auto regenerated = walker_on(write("same.xml", same));
   const auto unvaried = walker_on(write("unvaried.xml", {}));
   const auto shipped = walker_on(kShipped);
@@ -122,9 +123,12 @@ TEST_F(BodyGenerator, ShippedValuesRegenerateTheShippedInsect) {
 
 TEST_F(BodyGenerator, MassesAndRangeReachTheModel) {
   const ModelPtr m = load_model(
-      write("heavy.xml", {.hip_width = 14.0, .torso_mass = 2.5, .foot_mass = 0.1, .hip_range = 0.7}).string());
+      write("heavy.xml", {.hip_width = 14.0, .torso_mass = 2.5, .velocity_decay = 0.15, .foot_mass = 0.1,
+                          .hip_range = 0.7})
+          .string());
   EXPECT_NEAR(m->body_mass[mj_name2id(m.get(), mjOBJ_BODY, "torso")], 2.5, 1e-12);
   EXPECT_NEAR(m->body_mass[mj_name2id(m.get(), mjOBJ_BODY, "foot_R2")], 0.1, 1e-12);
+  EXPECT_DOUBLE_EQ(m->dof_damping[m->jnt_dofadr[mj_name2id(m.get(), mjOBJ_JOINT, "torso_x")]], 0.15);
   const int hip = mj_name2id(m.get(), mjOBJ_JOINT, "hip_L3");
   EXPECT_DOUBLE_EQ(m->jnt_range[2 * hip], -0.7);
   EXPECT_DOUBLE_EQ(m->jnt_range[2 * hip + 1], 0.7);
@@ -159,6 +163,10 @@ TEST_F(BodyGenerator, BadTemplatesAndOptionsAreOneLineErrors) {
   no_l1.replace(no_l1.find("\"leg_L1\""), 8, "\"leg_X1\"");
   EXPECT_NE(message_of(no_l1, {}).find("leg_L1"), std::string::npos);
   EXPECT_NE(message_of(shipped_, {.leg_length = -1.0}).find("--leg-length"), std::string::npos);
+  EXPECT_NE(message_of(shipped_, {.velocity_decay = 0.0}).find("--velocity-decay"), std::string::npos);
+  std::string no_slide = shipped_;
+  no_slide.replace(no_slide.find("\"torso_x\""), 9, "\"torso_q\"");
+  EXPECT_NE(message_of(no_slide, {.velocity_decay = 0.2}).find("torso_x"), std::string::npos);
   EXPECT_NE(message_of(shipped_, {.legs_per_side = 0}).find("--legs"), std::string::npos);
   EXPECT_NE(message_of(shipped_, {.legs_per_side = 6}).find("--legs"), std::string::npos);
   EXPECT_NE(message_of("<mujoco><worldbody>", {}).find("broken.xml: not valid XML"), std::string::npos);

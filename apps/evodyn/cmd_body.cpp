@@ -1,5 +1,5 @@
 // evodyn body: write a varied insect MJCF (other leg count, lengths, hips, masses,
-// hip range) from the shipped insect or another template.
+// hip range, velocity decay) from the shipped insect or another template.
 #include <iostream>
 
 #include "command.hpp"
@@ -11,7 +11,7 @@
 namespace evodyn::cli {
 namespace {
 
-CommandRegistrar registrar{"body", "Write a varied insect MJCF: legs per side, leg length, hips, masses, hip range", [](CLI::App& app) {
+CommandRegistrar registrar{"body", "Write a varied insect MJCF: legs per side, leg length, hips, masses, hip range, velocity decay", [](CLI::App& app) {
   struct Options {
     std::string from = "insect.xml", out;
     InsectVariation variation;
@@ -24,6 +24,8 @@ CommandRegistrar registrar{"body", "Write a varied insect MJCF: legs per side, l
   app.add_option("--hip-spacing", o->variation.hip_spacing, "Fore-aft distance between adjacent segments");
   app.add_option("--hip-width", o->variation.hip_width, "Lateral distance between the left and right hips");
   app.add_option("--torso-mass", o->variation.torso_mass, "Mass of the torso");
+  app.add_option("--velocity-decay", o->variation.velocity_decay,
+                 "Damping of the torso's forward slide (the paper's velocity-decay term)");
   app.add_option("--foot-mass", o->variation.foot_mass, "Mass of each foot");
   app.add_option("--range", o->variation.hip_range, "Hip angle limit r: range [-r, r], radians");
   return CommandRun([o] {

@@ -1,6 +1,7 @@
 #pragma once
 // Varied insect bodies from a template MJCF (mjcf/insect.xml by default): another
-// number of legs per side, longer legs, moved hips, other masses or hip ranges.
+// number of legs per side, longer legs, moved hips, other masses, hip ranges or
+// velocity decay.
 // Every element that belongs to one leg (its names end in _LABEL: the leg body
 // subtree, the motor, the angle sensor, the foot pin, contact excludes...) is
 // regenerated for each new leg from the template's L1 (left) or R1 (right)
@@ -17,6 +18,7 @@ struct InsectVariation {
   std::optional<double> hip_spacing;    // fore-aft distance between adjacent segments
   std::optional<double> hip_width;      // lateral distance between the left and right hips
   std::optional<double> torso_mass;
+  std::optional<double> velocity_decay;  // damping of torso_x: the paper's velocity-decay term
   std::optional<double> foot_mass;
   std::optional<double> hip_range;      // hip angle limit: range [-r, r], radians
 };
