@@ -157,6 +157,17 @@ TEST(GaitAnalysis, WaveGaitIsFarFromEveryTripod) {
   EXPECT_NEAR(*analyze_gait(gait.trace()).tripod_deviation, 1.0 / 3, 1e-9);
 }
 
+TEST(GaitAnalysis, PronkingIsInPhaseAndAQuarterCycleFromATripod) {
+  // Every leg lifts at once, the middle pair 0.04 cycle late.
+  SyntheticGait pronk{{{"L1", 0.0}, {"R1", 0.0}, {"L2", 0.04}, {"R2", 0.04}, {"L3", 0.0}, {"R3", 0.0}}};
+  const GaitSummary s = analyze_gait(pronk.trace());
+  EXPECT_NEAR(*s.in_phase_deviation, 0.02, 1e-9);
+  EXPECT_FALSE(*s.tripod);
+  // Offsets from the tripod targets: 0, 0.5, 0.54, 0.04, 0, 0.5 - two clusters half a cycle apart.
+  EXPECT_NEAR(*s.tripod_deviation, 0.27, 1e-9);
+  EXPECT_NEAR(*analyze_gait(SyntheticGait{kTripod}.trace()).in_phase_deviation, 0.25, 1e-9);
+}
+
 TEST(GaitAnalysis, NoSteppingGivesZeroFrequencyAndNoPhases) {
   SyntheticGait gait{kTripod};
   GaitTrace t = gait.trace();
@@ -173,6 +184,7 @@ TEST(GaitAnalysis, NoSteppingGivesZeroFrequencyAndNoPhases) {
   EXPECT_FALSE(*s.tripod);
   const nlohmann::json j = gait_to_json(s);
   EXPECT_TRUE(j["phases"]["L1"].is_null());
+  EXPECT_TRUE(j["in_phase_deviation"].is_null());
   EXPECT_EQ(j["step_frequency"], 0.0);
 }
 
@@ -182,6 +194,7 @@ TEST(GaitAnalysis, OtherLegCountsHavePhasesButNoTripodVerdict) {
   EXPECT_FALSE(s.tripod.has_value());
   EXPECT_NEAR(*leg(s, "R1").phase, 0.5, 1e-9);
   EXPECT_TRUE(gait_to_json(s)["tripod"].is_null());
+  EXPECT_NEAR(*s.in_phase_deviation, 0.25, 1e-9);
 }
 
 TEST(GaitAnalysis, TransientIsSkipped) {
@@ -211,7 +224,7 @@ TEST(GaitAnalysis, JsonCarriesTheAgreedKeys) {
   SyntheticGait gait{kTripod};
   const nlohmann::json j = gait_to_json(analyze_gait(gait.trace()));
   for (const char* key : {"speed", "step_frequency", "duty_factor", "phases", "tripod", "tripod_tolerance",
-                          "tripod_deviation"})
+                          "tripod_deviation", "in_phase_deviation"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["phases"].size(), 6u);
   EXPECT_NEAR(j["phases"]["L2"].get<double>(), 0.5, 1e-9);

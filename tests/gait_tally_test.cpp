@@ -45,6 +45,18 @@ TEST(GaitTally, TripodDeviationIsAveragedOverTheWalksThatDefineIt) {
   EXPECT_TRUE(tally_to_json(tally_gaits(std::vector<GaitSummary>{walk(1.0, std::nullopt, 0)}))["tripod_deviation"].is_null());
 }
 
+TEST(GaitTally, InPhaseCountsWalksWithinTheirOwnTolerance) {
+  std::vector<GaitSummary> walks{walk(1.8, false, 16), walk(1.7, false, 15), walk(2.2, true, 0),
+                                 walk(1.0, std::nullopt, std::nullopt)};
+  walks[0].in_phase_deviation = 0.01;
+  walks[1].in_phase_deviation = 0.08;
+  walks[1].tripod_tolerance = 0.05;
+  walks[2].in_phase_deviation = 0.25;
+  const GaitTally t = tally_gaits(walks);
+  EXPECT_EQ(t.in_phase, 1);
+  EXPECT_EQ(tally_to_json(t)["in_phase"], 1);
+}
+
 TEST(GaitTally, NoWalksIsAnError) { EXPECT_THROW(tally_gaits({}), Error); }
 
 }  // namespace

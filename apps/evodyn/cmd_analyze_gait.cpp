@@ -29,6 +29,9 @@ void print_table(const GaitSummary& s) {
             << "  (tolerance " << s.tripod_tolerance << " cycle)\n";
   if (s.tripod_deviation)
     std::cout << "tripod deviation " << fixed(*s.tripod_deviation, 3) << " cycle from the best-fitting tripod\n";
+  if (s.in_phase_deviation)
+    std::cout << "in-phase deviation " << fixed(*s.in_phase_deviation, 3)
+              << " cycle from every leg swinging at once (pronking)\n";
   if (s.stable_fraction)
     std::cout << "stable          " << fixed(100.0 * *s.stable_fraction, 1) << "% of the time, " << *s.falls
               << " falls\n";
@@ -43,7 +46,8 @@ void print_table(const GaitSummary& s) {
 
 void print_tally(const GaitTally& t) {
   std::cout << "\n" << t.walks << " walks from fresh starts: stable tripod in " << t.stable_tripods << ", tripod in "
-            << t.tripods << ", no falls in " << t.without_falls << "; speed " << fixed(t.speed_mean, 4) << " ("
+            << t.tripods << ", all legs in phase in " << t.in_phase << ", no falls in " << t.without_falls
+            << "; speed " << fixed(t.speed_mean, 4) << " ("
             << fixed(t.speed_min, 4) << " .. " << fixed(t.speed_max, 4) << ")";
   if (t.with_tripod_deviation > 0)
     std::cout << "; tripod deviation " << fixed(t.tripod_deviation_mean, 3) << " (max "

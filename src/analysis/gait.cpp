@@ -107,10 +107,18 @@ bool has_tripod_legs(const std::vector<LegGait>& legs) {
                      [&](const auto& target) { return find_leg(legs, target.first) != nullptr; });
 }
 
-// Each leg's offset from its tripod target lies on the circle of phases; the best common
-// phase is the middle of the shortest arc holding every offset, and the deviation is half
-// that arc. Measured this way, a tripod whose legs lift in a small rear-to-front wave is
-// near 0 even when L1, the phase reference, lifts at one end of the wave.
+// Offsets on the circle of phases: the best common value is the middle of the shortest
+// arc holding every offset, and the deviation is half that arc.
+double half_shortest_arc(std::vector<double> offsets) {
+  std::sort(offsets.begin(), offsets.end());
+  double largest_gap = offsets.front() + 1.0 - offsets.back();
+  for (std::size_t i = 1; i < offsets.size(); ++i) largest_gap = std::max(largest_gap, offsets[i] - offsets[i - 1]);
+  return 0.5 * (1.0 - largest_gap);
+}
+
+// The offsets are each leg's phase minus its tripod target. Measured this way, a tripod
+// whose legs lift in a small rear-to-front wave is near 0 even when L1, the phase
+// reference, lifts at one end of the wave.
 std::optional<double> tripod_deviation(const std::vector<LegGait>& legs) {
   if (!has_tripod_legs(legs)) return std::nullopt;
   std::vector<double> offsets;
@@ -119,10 +127,17 @@ std::optional<double> tripod_deviation(const std::vector<LegGait>& legs) {
     if (!g->phase) return std::nullopt;
     offsets.push_back(wrap_phase(*g->phase - target));
   }
-  std::sort(offsets.begin(), offsets.end());
-  double largest_gap = offsets.front() + 1.0 - offsets.back();
-  for (std::size_t i = 1; i < offsets.size(); ++i) largest_gap = std::max(largest_gap, offsets[i] - offsets[i - 1]);
-  return 0.5 * (1.0 - largest_gap);
+  return half_shortest_arc(std::move(offsets));
+}
+
+std::optional<double> in_phase_deviation(const std::vector<LegGait>& legs) {
+  if (legs.size() < 2) return std::nullopt;
+  std::vector<double> phases;
+  for (const LegGait& g : legs) {
+    if (!g.phase) return std::nullopt;
+    phases.push_back(*g.phase);
+  }
+  return half_shortest_arc(std::move(phases));
 }
 
 // "L1, R2, L3 in phase, anti-phase to R1, L2, R3": every leg within the tolerance of one
@@ -187,6 +202,7 @@ GaitSummary analyze_gait(const GaitTrace& trace, const GaitOptions& options) {
   summary.duty_factor /= static_cast<double>(trace.legs.size());
   summary.tripod_deviation = tripod_deviation(summary.legs);
   summary.tripod = is_tripod(summary.legs, summary.tripod_deviation, options.tripod_tolerance);
+  summary.in_phase_deviation = in_phase_deviation(summary.legs);
 
   if (!trace.stable.empty()) {
     std::size_t stable = 0;
@@ -210,6 +226,7 @@ nlohmann::json gait_to_json(const GaitSummary& summary) {
   j["tripod"] = optional(summary.tripod);
   j["tripod_tolerance"] = summary.tripod_tolerance;
   j["tripod_deviation"] = optional(summary.tripod_deviation);
+  j["in_phase_deviation"] = optional(summary.in_phase_deviation);
   j["window"] = {summary.start_time, summary.end_time};
   j["stable_fraction"] = optional(summary.stable_fraction);
   j["falls"] = optional(summary.falls);

@@ -18,6 +18,7 @@ GaitTally tally_gaits(std::span<const GaitSummary> walks) {
     t.tripods += tripod;
     t.without_falls += no_falls;
     t.stable_tripods += tripod && no_falls;
+    t.in_phase += w.in_phase_deviation && *w.in_phase_deviation <= w.tripod_tolerance;
     sum += w.speed;
     t.speed_min = std::min(t.speed_min, w.speed);
     t.speed_max = std::max(t.speed_max, w.speed);
@@ -37,6 +38,7 @@ nlohmann::json tally_to_json(const GaitTally& t) {
                    {"tripod", t.tripods},
                    {"without_falls", t.without_falls},
                    {"stable_tripod", t.stable_tripods},
+                   {"in_phase", t.in_phase},
                    {"speed", {{"mean", t.speed_mean}, {"min", t.speed_min}, {"max", t.speed_max}}}};
   j["tripod_deviation"] = t.with_tripod_deviation == 0
                               ? nlohmann::json(nullptr)

@@ -62,6 +62,11 @@ struct GaitSummary {
   // is the reference, so a tripod with a small wave inside each triple is near 0
   // wherever L1 lifts in the wave. Null when the tripod verdict is, or a leg has no phase.
   std::optional<double> tripod_deviation;
+  // How far the gait is from pronking, every leg swinging at once: the largest distance,
+  // in cycles, of a leg's phase from the legs' best common phase (0 when all lift
+  // together). A pronking insect falls in every swing. Any leg count; null when a leg
+  // has no phase.
+  std::optional<double> in_phase_deviation;
   std::optional<double> stable_fraction;  // fraction of samples statically stable
   std::optional<int> falls;               // stable -> unstable transitions
 };
@@ -72,7 +77,7 @@ GaitSummary analyze_gait(const GaitTrace& trace, const GaitOptions& options = {}
 
 // The summary as JSON: speed, step_frequency, duty_factor (mean), phases (leg ->
 // phase or null), tripod (bool or null), tripod_tolerance, tripod_deviation (or null),
-// and per-leg details.
+// in_phase_deviation (or null), and per-leg details.
 nlohmann::json gait_to_json(const GaitSummary& summary);
 
 // Fig. 13: one row per leg in trace order (first on top), a black bar for every

@@ -15,6 +15,7 @@ struct GaitTally {
   int tripods = 0;         // tripod verdict true
   int without_falls = 0;   // walks with stability figures and no fall
   int stable_tripods = 0;  // both at once
+  int in_phase = 0;        // in-phase deviation within the walk's tripod tolerance (pronking)
   double speed_mean = 0.0, speed_min = 0.0, speed_max = 0.0;
   int with_tripod_deviation = 0;  // walks whose tripod deviation is defined
   double tripod_deviation_mean = 0.0, tripod_deviation_max = 0.0;  // over those walks
@@ -22,7 +23,7 @@ struct GaitTally {
 
 // Throws Error for an empty list.
 GaitTally tally_gaits(std::span<const GaitSummary> walks);
-// {"count", "tripod", "without_falls", "stable_tripod", "speed": {"mean", "min", "max"},
+// {"count", "tripod", "without_falls", "stable_tripod", "in_phase", "speed": {"mean", "min", "max"},
 //  "tripod_deviation": {"mean", "max"} or null when no walk defines it}
 nlohmann::json tally_to_json(const GaitTally& tally);
 
