@@ -2,7 +2,8 @@
 # Section 5 acceptance experiments: single legs evolved reflexive, as central pattern
 # generators and mixed; the lesion of their sensors; hexapods evolved with sensors from
 # scratch (how many reach a statically stable tripod at >= 70% of the best speed seen);
-# mixed hexapods walked with and without sensors. Prints one table.
+# mixed hexapods walked with and without sensors. Prints one table, with how many walks pronk
+# (every leg in phase, falling in every swing) beside the stable tripods.
 #
 # Each controller is walked WALKS times (default 20) from fresh random leg angles and neuron
 # states (`evodyn analyze gait --walks`): one walk's verdict can be luck. A hexapod seed
@@ -94,7 +95,7 @@ def walks(g):  # the tally over all walks; a file from a single walk counts as o
                               "speed": {"mean": g["speed"]}}
 
 print(f"{'run':<24}{'seed':>5}{'distance':>10}{'speed':>8}{'steps':>6}{'stable%':>8}"
-      f"{'tripod':>7}{'lesion dist':>12}{'lesion steps':>13}{'mean speed':>11}{'stable tripods':>15}")
+      f"{'tripod':>7}{'lesion dist':>12}{'lesion steps':>13}{'mean speed':>11}{'stable tripods':>15}{'in phase':>10}")
 def row(run, seed, a, b):  # the first walk, then the tally over all walks
     stable = a.get("stable_fraction")
     tripod = a.get("tripod")
@@ -102,7 +103,8 @@ def row(run, seed, a, b):  # the first walk, then the tally over all walks
     print(f"{run:<24}{seed:>5}{a['distance']:>10.1f}{a['speed']:>8.3f}{steps(a):>6}"
           f"{(100 * stable if stable is not None else float('nan')):>8.1f}"
           f"{('-' if tripod is None else 'yes' if tripod else 'no'):>7}{b['distance']:>12.1f}{steps(b):>13}"
-          f"{w['speed']['mean']:>11.3f}{'-' if tripod is None else str(w['stable_tripod']) + ' of ' + str(w['count']):>15}")
+          f"{w['speed']['mean']:>11.3f}{'-' if tripod is None else str(w['stable_tripod']) + ' of ' + str(w['count']):>15}"
+          f"{'-' if tripod is None or 'in_phase' not in w else str(w['in_phase']) + ' of ' + str(w['count']):>10}")
 
 summary = []
 for condition in ["reflexive", "cpg", "mixed"]:
@@ -127,6 +129,9 @@ good = [s for s, a, _ in walkers
         if 2 * walks(a)["stable_tripod"] >= walks(a)["count"] and walks(a)["speed"]["mean"] >= 0.7 * best]
 summary.append(f"hexapod with sensors: {len(good)} of {len(seeds)} seeds reach a statically stable tripod in at least "
                f"half their walks, at >= 70% of the best mean speed seen ({best:.3f}); seeds {' '.join(good) or '-'}")
+pronks = [s for s, a, _ in walkers if s not in good and 2 * walks(a).get("in_phase", 0) >= walks(a)["count"]]
+summary.append(f"hexapods without a stable tripod that pronk (every leg in phase in at least half their walks): "
+               f"{len(pronks)} of {len(seeds) - len(good)}; seeds {' '.join(pronks) or '-'}")
 mixed = [(s, load("walker_mixed", s, "sensors"), load("walker_mixed", s, "lesion")) for s in mixed_seeds]
 for s, a, b in mixed: row("walker_mixed", s, a, b)
 both = sum(rhythmic(a) and rhythmic(b) and a["speed"] > 0 and b["speed"] > 0 for _, a, b in mixed)

@@ -29,9 +29,10 @@ def walk(study, run, lesion=False):
     onsets = [statistics.fmean(leg["swing_onsets"] for leg in g["legs"].values()) for g in gaits]
     spreads = [s for s in (measures.mean_phase_spread(g) for g in gaits) if s is not None]
     tripods = [g["tripod"] for g in gaits if g["tripod"] is not None]
+    in_phase = [g["in_phase_deviation"] <= g["tripod_tolerance"] for g in gaits if g["in_phase_deviation"] is not None]
+    share = lambda flags: (sum(flags) / len(flags)) if flags else None
     return {"distance": mean([g["distance"] for g in gaits]), "frequency": mean([g["step_frequency"] for g in gaits]),
-            "onsets": mean(onsets), "spread": mean(spreads),
-            "tripod": (sum(tripods) / len(tripods)) if tripods else None}
+            "onsets": mean(onsets), "spread": mean(spreads), "tripod": share(tripods), "in_phase": share(in_phase)}
 
 
 def rhythmic(w):
@@ -138,13 +139,15 @@ def mixed_leg(study):
 
 
 def tripod(study):
-    rows, tripods = [], []
+    rows, tripods, pronks = [], [], []
     for label, e in list(WALKERS.items()) + [("modular", MODULAR)]:
         for r in study.runs(e):
             w = walk(study, r)
             rows.append(walk_row(r.name, w))
             if e != MODULAR:
                 tripods.append((w["tripod"] or 0) > 0.5)
+                if not tripods[-1] and (w["in_phase"] or 0) > 0.5:
+                    pronks.append(r.name)
     traces = [(f"{r.name}", study.walk_trace(r)) for e in list(WALKERS.values()) + [MODULAR] for r in study.runs(e)[:1]]
     panels = [figures.gait_panel(f"{name} (with its evolved sensor condition)", t, since=t["time"][-1] / 4)
               for name, t in traces]
@@ -152,7 +155,11 @@ def tripod(study):
     numbers = table(WALK_HEADER, rows) + ["", f"Tripod: the share of {len(GAIT_SEEDS)} random starts whose "
                                               "phases are within 0.1 cycle of the best-fitting tripod pattern (`evodyn analyze gait`)."]
     verdict = decide(all(tripods), sum(tripods) >= len(tripods) / 2)
-    why = f"{sum(tripods)} of {len(tripods)} walkers evolved from scratch walk in a tripod gait"
+    why = (f"{sum(tripods)} of {len(tripods)} walkers evolved from scratch walk in a tripod gait; "
+           f"{len(pronks)} of the other {len(tripods) - sum(tripods)} pronk, every leg swinging at once and falling "
+           "in each swing")
+    numbers += ["", f"Pronking (most starts put every leg within 0.1 cycle of one common phase): "
+                    f"{', '.join(pronks) or 'none'}."]
     return Finding(verdict, why + ".", numbers, ["fig_walker_gaits.png"])
 
 
