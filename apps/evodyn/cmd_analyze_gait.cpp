@@ -45,10 +45,11 @@ void print_table(const GaitSummary& s) {
 }
 
 void print_tally(const GaitTally& t) {
-  std::cout << "\n" << t.walks << " walks from fresh starts: stable tripod in " << t.stable_tripods << ", tripod in "
-            << t.tripods << ", all legs in phase in " << t.in_phase << ", no falls in " << t.without_falls
-            << "; speed " << fixed(t.speed_mean, 4) << " ("
-            << fixed(t.speed_min, 4) << " .. " << fixed(t.speed_max, 4) << ")";
+  std::cout << "\n" << t.walks << " walks from fresh starts:\n"
+            << "  stable tripod in " << t.stable_tripods << ", tripod in " << t.tripods << ", all legs in phase in "
+            << t.in_phase << ", no falls in " << t.without_falls << "\n"
+            << "  speed " << fixed(t.speed_mean, 4) << " (" << fixed(t.speed_min, 4) << " .. " << fixed(t.speed_max, 4)
+            << ")";
   if (t.with_tripod_deviation > 0)
     std::cout << "; tripod deviation " << fixed(t.tripod_deviation_mean, 3) << " (max "
               << fixed(t.tripod_deviation_max, 3) << ")";

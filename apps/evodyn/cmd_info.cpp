@@ -15,6 +15,7 @@ nlohmann::json describe(const Config& config) {
   j["task"] = config.task_name();
   j["parameters"] = encoding.param_count();
   j["bits"] = encoding.bit_count();
+  j["fingerprint"] = task->fingerprint();
   const nlohmann::json all = config.to_json();
   // "task" holds the task's name; the task's own keys go under "task_settings".
   for (const auto& [key, value] : all.items()) {
@@ -69,6 +70,7 @@ CommandRegistrar registrar{"info", "Describe an experiment, the config keys, or 
     }
     std::cout << "task        " << j["task"].get<std::string>() << "\nparameters  " << j["parameters"]
               << "\nbits        " << j["bits"] << "\n";
+    if (const std::string f = j["fingerprint"]; !f.empty()) std::cout << "fingerprint " << f << "\n";
     for (const auto& [group, section] : {std::pair{"ga", "ga"}, {"encoding", "encoding"}, {"task_settings", "task"}, {"run", "run"}})
       if (j.contains(group))
         for (const auto& [key, value] : j[group].items())

@@ -63,8 +63,10 @@ class RunFolders:
         sets = [a for assignment in spec.assignments for a in ("--set", assignment)]
         return ["--config", spec.experiment.config, "--seed", spec.seed, *sets]
 
-    def wanted_config(self, spec):
-        return comparable(flat_config(self.evodyn.json("info", *self.options(spec))))
+    def wanted(self, spec):
+        """The config a run of spec would have, and the fingerprint of the files it would read."""
+        info = self.evodyn.json("info", *self.options(spec))
+        return comparable(flat_config(info)), info.get("fingerprint", "")
 
     def state(self, spec):
         """finished, unfinished or absent, for a folder whose config matches; stale otherwise."""
@@ -75,7 +77,12 @@ class RunFolders:
             saved = json.loads(checkpoint.read_text())
         except (OSError, json.JSONDecodeError):
             return "stale"
-        if comparable(saved.get("config", {})) != self.wanted_config(spec):
+        config, fingerprint = self.wanted(spec)
+        if comparable(saved.get("config", {})) != config:
+            return "stale"
+        # An edited body or leg controller makes it another experiment. Checkpoints from
+        # before fingerprints cannot tell, and are trusted.
+        if saved.get("fingerprint") and saved["fingerprint"] != fingerprint:
             return "stale"
         finished = saved.get("finished") and (self.folder(spec) / "result.json").exists()
         return "finished" if finished else "unfinished"

@@ -18,6 +18,7 @@ struct Checkpoint {
   double seconds = 0.0;     // wall time spent by the sessions so far
   bool finished = false;
   nlohmann::json result;    // result.json's contents once finished
+  std::string fingerprint;  // Task::fingerprint() when the run started; empty in older checkpoints
 };
 
 void write_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);

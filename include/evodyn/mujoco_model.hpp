@@ -8,6 +8,8 @@
 #include <memory>
 #include <string>
 
+#include "evodyn/fingerprint.hpp"
+
 namespace evodyn {
 
 struct ModelDeleter {
@@ -39,6 +41,10 @@ inline constexpr int kDisplayGeomGroup = 2;
 ModelPtr load_simulation_model(const std::string& path);
 ModelPtr copy_model(const mjModel* model);
 DataPtr make_data(const mjModel* model);
+
+// Adds the compiled model as MuJoCo saves it (MJB): every number the simulation reads and
+// none of the file's comments or layout.
+void add_model(Fingerprint& fingerprint, const mjModel* model);
 
 // Reads a <custom><numeric name=...> value, or `fallback` when the model has none.
 double custom_numeric(const mjModel* model, const char* name, double fallback);

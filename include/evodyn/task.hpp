@@ -42,6 +42,9 @@ class Task {
   virtual double evaluate(std::span<const double> params, Rng& rng) = 0;
   // Error given to genomes whose simulation diverged.
   virtual double worst_fitness() const = 0;
+  // A digest of what the task read from files (its body, a fixed controller), or empty when
+  // it reads none: a run refuses to resume when it changed.
+  virtual std::string fingerprint() const { return {}; }
   // Runs trial `trial` of the evaluation and shows each step to `observer`.
   virtual void play(std::span<const double> params, Rng& rng, int trial, StepObserver& observer);
 };

@@ -14,7 +14,8 @@ constexpr int kVersion = 1;
 void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
   const nlohmann::json j = {{"format", kFormat}, {"version", kVersion}, {"finished", c.finished},
                             {"seconds", c.seconds}, {"config", c.config}, {"history", to_json(c.history)},
-                            {"zooms", to_json(c.zooms)}, {"ga", c.ga_state}, {"result", c.result}};
+                            {"zooms", to_json(c.zooms)}, {"ga", c.ga_state}, {"result", c.result},
+                            {"fingerprint", c.fingerprint}};
   write_file_atomically(path, j.dump());
 }
 
@@ -45,6 +46,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
     c.zooms = zooms_from_json(j.at("zooms"));
     c.ga_state = j.at("ga");
     c.result = j.at("result");
+    c.fingerprint = j.value("fingerprint", std::string());
   } catch (const nlohmann::json::exception& e) {
     throw Error(source + ": corrupt checkpoint: " + e.what());
   }

@@ -27,6 +27,7 @@ class EvolutionRun {
         dir_(std::move(dir)),
         options_(options),
         task_(make_task(config_)),
+        fingerprint_(task_->fingerprint()),
         ga_(GaSettings::from_config(config_), make_encoding(config_, *task_),
             mix64(static_cast<std::uint64_t>(config_.get_int("run.seed")) ^ kGaSalt)),
         threads_(options.threads.value_or(static_cast<int>(config_.get_int("run.threads")))),
@@ -34,6 +35,11 @@ class EvolutionRun {
         session_start_(Clock::now()) {}
 
   void restore(const Checkpoint& checkpoint, const fs::path& source) {
+    // Continuing on an edited body would splice two experiments into one run's history.
+    if (!checkpoint.fingerprint.empty() && checkpoint.fingerprint != fingerprint_)
+      throw Error(source.string() + ": the files this run reads (" + inputs_named() +
+                  ") changed since it started (fingerprint " + checkpoint.fingerprint + ", now " + fingerprint_ +
+                  "); restore them, or start a new run");
     try {
       ga_.restore_state(checkpoint.ga_state);
     } catch (const Error& e) {
@@ -186,7 +192,18 @@ class EvolutionRun {
 
   void save_checkpoint(bool finished, const nlohmann::json& result) const {
     Checkpoint c{config_.to_json(), ga_.save_state(), history_, zooms_, elapsed(), finished, result};
+    c.fingerprint = fingerprint_;
     write_checkpoint(dir_ / "checkpoint.json", c);
+  }
+
+  // The files the config names, for the message of a changed fingerprint.
+  std::string inputs_named() const {
+    std::string names;
+    for (const char* key : {"task.model", "task.leg_controller"}) {
+      if (!config_.schema().find(key) || config_.get_string(key).empty()) continue;
+      names += (names.empty() ? "" : ", ") + std::string(key) + " = " + config_.get_string(key);
+    }
+    return names.empty() ? "the task's files" : names;
   }
 
   double session_seconds() const { return std::chrono::duration<double>(Clock::now() - session_start_).count(); }
@@ -196,6 +213,7 @@ class EvolutionRun {
   fs::path dir_;
   RunOptions options_;
   std::unique_ptr<Task> task_;
+  std::string fingerprint_;
   GeneticAlgorithm ga_;
   int threads_;
   std::unique_ptr<Evaluator> evaluator_;

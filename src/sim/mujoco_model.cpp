@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstring>
 #include <mutex>
+#include <vector>
 
 #include "evodyn/error.hpp"
 
@@ -73,6 +74,12 @@ ModelPtr load_model_from_string(const std::string& xml, const std::string& name,
 ModelPtr copy_model(const mjModel* model) {
   install_mujoco_handlers();
   return ModelPtr(mj_copyModel(nullptr, model));
+}
+
+void add_model(Fingerprint& fingerprint, const mjModel* model) {
+  std::vector<unsigned char> mjb(static_cast<std::size_t>(mj_sizeModel(model)));
+  mj_saveModel(model, nullptr, mjb.data(), static_cast<int>(mjb.size()));
+  fingerprint.add(mjb.data(), mjb.size());
 }
 
 DataPtr make_data(const mjModel* model) {

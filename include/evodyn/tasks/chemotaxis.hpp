@@ -97,6 +97,7 @@ class ChemotaxisTask final : public Task {
   const std::vector<ParamSpec>& parameters() const override { return parameters_; }
   double evaluate(std::span<const double> params, Rng& rng) override;
   double worst_fitness() const override;
+  std::string fingerprint() const override;  // the simulated body and arena
   void play(std::span<const double> params, Rng& rng, int trial, StepObserver& observer) override;
 
   // One trial from `start` for `steps` steps, neuron states drawn from rng; returns the

@@ -47,6 +47,7 @@ class WalkerTask final : public Task {
   const std::vector<ParamSpec>& parameters() const override { return specs_; }
   double evaluate(std::span<const double> params, Rng& rng) override;
   double worst_fitness() const override;
+  std::string fingerprint() const override;  // the body and any fixed leg controller
   // Trial numbering: start k with sensors as evolved; under "mixed", 2k with and 2k+1 without.
   void play(std::span<const double> params, Rng& rng, int trial, StepObserver& observer) override;
 

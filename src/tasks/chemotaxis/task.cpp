@@ -128,6 +128,12 @@ double ChemotaxisTask::evaluate(std::span<const double> params, Rng& rng) {
   return sum / static_cast<double>(starts_.size());
 }
 
+std::string ChemotaxisTask::fingerprint() const {
+  Fingerprint f;
+  add_model(f, agent_.model());
+  return f.hex();
+}
+
 double ChemotaxisTask::worst_fitness() const {
   const ChemotaxisArena& a = agent_.arena();
   const double dx = a.limit() + std::abs(a.patch_x), dy = a.limit() + std::abs(a.patch_y);

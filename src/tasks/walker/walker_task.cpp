@@ -112,6 +112,12 @@ double WalkerTask::error_of(double distance, double duration) const {
 
 double WalkerTask::worst_fitness() const { return error_of(-max_speed_ * settings_.duration, settings_.duration); }
 
+std::string WalkerTask::fingerprint() const {
+  Fingerprint f;
+  add_model(f, model_.get());
+  return f.add(fixed_leg_params_).hex();
+}
+
 double WalkerTask::evaluate(std::span<const double> params, Rng& rng) {
   configure(params);
   double total = 0.0;

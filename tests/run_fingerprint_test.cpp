@@ -1,0 +1,99 @@
+// A run keeps a fingerprint of the files its task reads and refuses to resume once they
+// changed; the fingerprint follows what reaches the simulation, not the file's text.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "evodyn/atomic_file.hpp"
+#include "evodyn/error.hpp"
+#include "evodyn/run.hpp"
+#include "evodyn/task.hpp"
+#include "support/noisy_sphere_task.hpp"
+
+namespace evodyn {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kShippedLeg = fs::path(EVODYN_SOURCE_DIR) / "mjcf" / "leg.xml";
+constexpr const char* kDecay = R"(<joint name="torso_x" type="slide" axis="1 0 0" damping="0.5"/>)";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+class RunFingerprint : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("evodyn_fingerprint_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    shipped_ = read_file(kShippedLeg);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path body(const std::string& name, const std::string& text) {
+    write_file_atomically(dir_ / name, text);
+    return dir_ / name;
+  }
+
+  static Config leg_on(const fs::path& model) {
+    Config c = Config::defaults("leg");
+    c.set("task.model", model.string());
+    c.set_from_string("task.duration=10");
+    c.set_from_string("ga.population_size=10");
+    c.set_from_string("ga.total_trials=60");
+    c.set_from_string("run.rescore_draws=2");
+    c.set_from_string("run.final_candidates=2");
+    c.set_from_string("run.selection_draws=2");
+    return c;
+  }
+
+  static std::string fingerprint_of(const fs::path& model) { return make_task(leg_on(model))->fingerprint(); }
+
+  fs::path dir_;
+  std::string shipped_;
+};
+
+TEST_F(RunFingerprint, FollowsTheSimulationNotTheFileText) {
+  const std::string shipped = fingerprint_of(kShippedLeg);
+  EXPECT_EQ(shipped.size(), 16u);
+  EXPECT_EQ(fingerprint_of(kShippedLeg), shipped) << "two loads of one file";
+  const std::string commented = replaced(shipped_, kDecay, std::string("<!-- a note -->\n\n      ") + kDecay);
+  EXPECT_EQ(fingerprint_of(body("commented.xml", commented)), shipped);
+  const std::string decayed = replaced(shipped_, R"(axis="1 0 0" damping="0.5")", R"(axis="1 0 0" damping="0.6")");
+  EXPECT_NE(fingerprint_of(body("decayed.xml", decayed)), shipped);
+  EXPECT_EQ(make_task(Config::defaults("noisy_sphere"))->fingerprint(), "") << "a task without files";
+}
+
+TEST_F(RunFingerprint, ResumingOnAnEditedBodyIsRefusedWithOneLine) {
+  const fs::path model = body("leg.xml", shipped_);
+  const fs::path run = dir_ / "run";
+  RunOptions pause{1};
+  pause.pause_after_generations = 1;
+  EXPECT_FALSE(start_run(leg_on(model), run, pause).finished);
+  const auto checkpoint = nlohmann::json::parse(read_file(run / "checkpoint.json"));
+  EXPECT_EQ(checkpoint.at("fingerprint"), fingerprint_of(model));
+
+  body("leg.xml", replaced(shipped_, R"(axis="1 0 0" damping="0.5")", R"(axis="1 0 0" damping="0.6")"));
+  try {
+    resume_run(run, RunOptions{1});
+    ADD_FAILURE() << "resumed on an edited body";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find((run / "checkpoint.json").string()), std::string::npos) << message;
+    EXPECT_NE(message.find("task.model = " + model.string()), std::string::npos) << message;
+    EXPECT_NE(message.find("changed"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+
+  body("leg.xml", shipped_);
+  EXPECT_TRUE(resume_run(run, RunOptions{1}).finished) << "the restored body resumes";
+}
+
+}  // namespace
+}  // namespace evodyn
