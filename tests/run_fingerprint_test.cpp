@@ -95,5 +95,24 @@ TEST_F(RunFingerprint, ResumingOnAnEditedBodyIsRefusedWithOneLine) {
   EXPECT_TRUE(resume_run(run, RunOptions{1}).finished) << "the restored body resumes";
 }
 
+TEST_F(RunFingerprint, CoversAModularWalkersFixedLegController) {
+  std::vector<fs::path> legs;
+  for (const char* seed : {"1", "2"}) {
+    Config c = leg_on(kShippedLeg);
+    c.set_from_string(std::string("run.seed=") + seed);
+    start_run(c, dir_ / seed, RunOptions{1});
+    legs.push_back(dir_ / seed / "best.json");
+  }
+  ASSERT_NE(read_file(legs[0]), read_file(legs[1]));
+  const auto modular = [](const fs::path& leg) {
+    Config c = Config::defaults("walker");
+    c.set("task.leg_controller", leg.string());
+    return make_task(c)->fingerprint();
+  };
+  EXPECT_EQ(modular(legs[0]), modular(legs[0]));
+  EXPECT_NE(modular(legs[0]), modular(legs[1]));
+  EXPECT_NE(modular(legs[0]), make_task(Config::defaults("walker"))->fingerprint());
+}
+
 }  // namespace
 }  // namespace evodyn
