@@ -35,10 +35,23 @@ WALKS=${WALKS:-20}              # walks from fresh starts per controller
 PARTS=${PARTS:-"legs walkers"}  # run only some of the experiments; the table needs both
 mkdir -p "$OUT" "$LEG_OUT" "$MIXED_OUT"
 
+same_body() {  # run folder, config name: was the run made on the body the config names today?
+  local saved current
+  saved=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1])).get("fingerprint", ""))' "$1/checkpoint.json")
+  [[ -z "$saved" ]] && return 0  # a run from before fingerprints cannot tell
+  current=$("$EVODYN" info --config "configs/$2.toml" --json | python3 -c 'import json, sys; print(json.load(sys.stdin)["fingerprint"])')
+  [[ "$saved" == "$current" ]]
+}
+
 evolve() {  # folder of runs, config name, seed, trials
   local dir="$1/$2-seed$3"
   shift
-  [[ -f "$dir/result.json" ]] && return 0
+  if [[ -f "$dir/result.json" ]]; then
+    same_body "$dir" "$1" && return 0
+    echo "$dir: run on another body; moved to $dir.superseded" >&2
+    rm -rf "$dir.superseded"
+    mv "$dir" "$dir.superseded"
+  fi
   local extra=()
   [[ -n "$MUTATION" ]] && extra+=(--set "ga.mutation_rate=$MUTATION")
   echo "evolving $1 seed $2 ($3 trials)" >&2
