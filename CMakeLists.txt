@@ -30,30 +30,47 @@ elseif(NOT EVODYN_SANITIZE STREQUAL "")
   message(FATAL_ERROR "EVODYN_SANITIZE must be '', 'address' or 'thread'")
 endif()
 
-find_package(mujoco REQUIRED)
-find_package(Threads REQUIRED)
-find_package(tinyxml2 REQUIRED)
-find_package(nlohmann_json REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_package(PNG REQUIRED)
+include(cmake/evodyn_dependencies.cmake)
+include(cmake/evodyn_layer.cmake)
+find_package(CLI11 REQUIRED)  # the CLI only
 
-# One library holds every concept; the CLI, tests and benchmarks link it.
-file(GLOB_RECURSE EVODYN_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
-# OBJECT, not STATIC: every object is linked, so self-registering tasks and commands are kept.
-add_library(evodyn_core OBJECT ${EVODYN_SOURCES})
-target_include_directories(evodyn_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_compile_options(evodyn_core PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
-target_compile_definitions(evodyn_core PUBLIC EVODYN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(evodyn_core PUBLIC mujoco::mujoco Threads::Threads tinyxml2::tinyxml2
-  nlohmann_json::nlohmann_json PkgConfig::TOMLPP PkgConfig::OSMESA PNG::PNG)
+# One library per layer; each sees only its own headers and those of the layers it links
+# (docs/ARCHITECTURE.md draws the graph). The GA, CTRNN and genome layers link no MuJoCo,
+# OSMesa or libpng.
+evodyn_layer(base       LIBS Threads::Threads)
+evodyn_layer(config     DEPENDS base LIBS nlohmann_json::nlohmann_json PRIVATE_LIBS PkgConfig::TOMLPP)
+evodyn_layer(genome     DEPENDS base)
+evodyn_layer(ctrnn      DEPENDS base)
+evodyn_layer(ga         DEPENDS genome base LIBS nlohmann_json::nlohmann_json)
+evodyn_layer(eval       DEPENDS config genome base)
+evodyn_layer(io         DEPENDS config genome base)
+evodyn_layer(experiment DEPENDS eval ga io config genome)
+evodyn_layer(run        DEPENDS experiment eval ga io)
+evodyn_layer(sim        DEPENDS eval base LIBS mujoco::mujoco tinyxml2::tinyxml2)
+evodyn_layer(tasks      DEPENDS sim ctrnn eval config)
+evodyn_layer(body       DEPENDS base PRIVATE_LIBS tinyxml2::tinyxml2)
+evodyn_layer(analysis   DEPENDS tasks io)
+evodyn_layer(replay     DEPENDS analysis tasks io)
+evodyn_layer(render     DEPENDS sim eval io PRIVATE_LIBS PkgConfig::OSMESA PNG::PNG)
+
+# Everything, for programs that use the whole toolkit.
+add_library(evodyn_all INTERFACE)
+set_target_properties(evodyn_all PROPERTIES EXPORT_NAME evodyn)
+target_link_libraries(evodyn_all INTERFACE evodyn_run evodyn_tasks evodyn_body evodyn_analysis evodyn_replay
+  evodyn_render)
+add_library(evodyn::evodyn ALIAS evodyn_all)
+
+# The shipped MJCF and configs, where the programs of this build find them (base/data_dir.hpp):
+# links to the source folders, so an edited mjcf/insect.xml needs no rebuild.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/evodyn)
+foreach(folder mjcf configs)
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${folder} ${CMAKE_BINARY_DIR}/share/evodyn/${folder} SYMBOLIC)
+endforeach()
 
 file(GLOB EVODYN_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/evodyn/*.cpp)
 add_executable(evodyn ${EVODYN_APP_SOURCES})
-target_compile_options(evodyn PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
-target_link_libraries(evodyn PRIVATE evodyn_core CLI11::CLI11)
+target_compile_options(evodyn PRIVATE ${EVODYN_WARNINGS})
+target_link_libraries(evodyn PRIVATE evodyn::evodyn CLI11::CLI11)
 
 if(EVODYN_BUILD_TESTS)
   enable_testing()
@@ -63,8 +80,10 @@ if(EVODYN_BUILD_TESTS)
   foreach(test_source ${EVODYN_TEST_SOURCES})
     get_filename_component(test_name ${test_source} NAME_WE)
     add_executable(${test_name} ${test_source})
-    target_link_libraries(${test_name} PRIVATE evodyn_core GTest::gtest_main)
-    target_compile_definitions(${test_name} PRIVATE EVODYN_BINARY="$<TARGET_FILE:evodyn>")
+    target_include_directories(${test_name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+    target_link_libraries(${test_name} PRIVATE evodyn::evodyn GTest::gtest_main)
+    target_compile_definitions(${test_name} PRIVATE EVODYN_BINARY="$<TARGET_FILE:evodyn>"
+                                                    EVODYN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     add_dependencies(${test_name} evodyn)
     gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   endforeach()
@@ -76,7 +95,9 @@ if(EVODYN_BUILD_BENCH)
   foreach(bench_source ${EVODYN_BENCH_SOURCES})
     get_filename_component(bench_name ${bench_source} NAME_WE)
     add_executable(${bench_name} ${bench_source})
-    target_link_libraries(${bench_name} PRIVATE evodyn_core benchmark::benchmark_main)
+    target_include_directories(${bench_name} PRIVATE ${CMAKE_SOURCE_DIR})
+    target_link_libraries(${bench_name} PRIVATE evodyn::evodyn benchmark::benchmark_main)
+    target_compile_definitions(${bench_name} PRIVATE EVODYN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endforeach()
 endif()
 
@@ -85,7 +106,9 @@ if(EVODYN_FUZZ)
   foreach(fuzz_source ${EVODYN_FUZZ_SOURCES})
     get_filename_component(fuzz_name ${fuzz_source} NAME_WE)
     add_executable(${fuzz_name} ${fuzz_source})
-    target_link_libraries(${fuzz_name} PRIVATE evodyn_core)
+    target_link_libraries(${fuzz_name} PRIVATE evodyn::evodyn)
     target_link_options(${fuzz_name} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
+
+include(cmake/evodyn_install.cmake)

@@ -5,13 +5,15 @@
 // most 1.3x the raw mj_step + CTRNN step.
 #include <benchmark/benchmark.h>
 
-#include "evodyn/tasks/chemotaxis.hpp"
+#include "evodyn/experiment/experiment.hpp"
+#include "evodyn/tasks/task_list.hpp"
+#include "evodyn/tasks/chemotaxis/task.hpp"
 
 namespace evodyn {
 namespace {
 
-std::vector<double> random_parameters(const Config& config, const Task& task) {
-  const Encoding encoding = make_encoding(config, task);
+std::vector<double> random_parameters(const Config& config, const TaskModel& model) {
+  const Encoding encoding = make_encoding(config, model.parameters());
   Rng rng(3);
   Bits bits(encoding.bit_count());
   for (auto& b : bits) b = rng.bit();
@@ -37,10 +39,10 @@ void BM_RawMjStepWithDisplayGeoms(benchmark::State& state) { raw_steps(state, lo
 BENCHMARK(BM_RawMjStepWithDisplayGeoms);
 
 void BM_RawMjStepPlusCtrnn(benchmark::State& state) {
-  const Config config = Config::defaults("chemotaxis");
-  ChemotaxisTask task(config);
+  const Config config = evodyn::experiment_defaults("chemotaxis", evodyn::shipped_task_kinds());
+  const ChemotaxisModel model(config);
   Ctrnn net;
-  build_chemotaxis_network(ChemotaxisArchitecture::Bilateral6, random_parameters(config, task), net);
+  build_chemotaxis_network(ChemotaxisArchitecture::Bilateral6, random_parameters(config, model), net);
   const ModelPtr model = load_simulation_model("chemotaxis.xml");
   const DataPtr data = make_data(model.get());
   for (auto _ : state) {
@@ -55,10 +57,10 @@ void BM_RawMjStepPlusCtrnn(benchmark::State& state) {
 BENCHMARK(BM_RawMjStepPlusCtrnn);
 
 void BM_EnvStep(benchmark::State& state) {
-  const Config config = Config::defaults("chemotaxis");
-  ChemotaxisTask task(config);
-  ChemotaxisAgent& agent = task.agent();
-  agent.set_parameters(random_parameters(config, task));
+  const Config config = evodyn::experiment_defaults("chemotaxis", evodyn::shipped_task_kinds());
+  const ChemotaxisModel model(config);
+  ChemotaxisAgent agent(model);
+  agent.set_parameters(random_parameters(config, model));
   agent.reset({-150, -150, 0.3}, std::vector<double>(6, 0.0));
   for (auto _ : state) {
     agent.step();
@@ -68,11 +70,12 @@ void BM_EnvStep(benchmark::State& state) {
 BENCHMARK(BM_EnvStep);
 
 void BM_Evaluation(benchmark::State& state) {
-  const Config config = Config::defaults("chemotaxis");
-  ChemotaxisTask task(config);
-  const auto params = random_parameters(config, task);
+  const Config config = evodyn::experiment_defaults("chemotaxis", evodyn::shipped_task_kinds());
+  const ChemotaxisModel model(config);
+  ChemotaxisEpisode episode(model);
+  const auto params = random_parameters(config, model);
   Rng rng(1);
-  for (auto _ : state) benchmark::DoNotOptimize(task.evaluate(params, rng));
+  for (auto _ : state) benchmark::DoNotOptimize(episode.evaluate(params, rng));
   state.SetItemsProcessed(state.iterations());  // items/s = evaluations per second, one thread
 }
 BENCHMARK(BM_Evaluation)->Unit(benchmark::kMillisecond);

@@ -1,7 +1,7 @@
 // Cost of one Euler step of Eq. 1 at the network sizes the paper's architectures use.
 #include <benchmark/benchmark.h>
 
-#include "evodyn/ctrnn.hpp"
+#include "evodyn/ctrnn/ctrnn.hpp"
 
 namespace {
 

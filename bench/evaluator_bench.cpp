@@ -2,17 +2,14 @@
 // 1000 Euler steps from random states) with 1 and 2 evaluation threads.
 #include <benchmark/benchmark.h>
 
-#include "evodyn/ctrnn.hpp"
-#include "evodyn/evaluator.hpp"
+#include "evodyn/ctrnn/ctrnn.hpp"
+#include "evodyn/eval/evaluator.hpp"
 
 namespace {
 
-class CtrnnRolloutTask final : public evodyn::Task {
+class CtrnnRollout final : public evodyn::Episode {
  public:
-  CtrnnRolloutTask() : net_(6) {
-    for (int i = 0; i < 6 + 36; ++i) params_.push_back({"p" + std::to_string(i), evodyn::ParamKind::Weight});
-  }
-  const std::vector<evodyn::ParamSpec>& parameters() const override { return params_; }
+  CtrnnRollout() : net_(6) {}
   double evaluate(std::span<const double> p, evodyn::Rng& rng) override {
     for (int i = 0; i < 6; ++i) {
       net_.set_threshold(i, p[i] / 4);
@@ -26,15 +23,26 @@ class CtrnnRolloutTask final : public evodyn::Task {
     }
     return error;
   }
-  double worst_fitness() const override { return 1e9; }
 
  private:
   evodyn::Ctrnn net_;
+};
+
+class CtrnnRolloutModel final : public evodyn::TaskModel {
+ public:
+  CtrnnRolloutModel() {
+    for (int i = 0; i < 6 + 36; ++i) params_.push_back({"p" + std::to_string(i), evodyn::ParamKind::Weight});
+  }
+  const std::vector<evodyn::ParamSpec>& parameters() const override { return params_; }
+  double worst_error() const override { return 1e9; }
+  std::unique_ptr<evodyn::Episode> start_episode() const override { return std::make_unique<CtrnnRollout>(); }
+
+ private:
   std::vector<evodyn::ParamSpec> params_;
 };
 
 void BM_EvaluatorBatch(benchmark::State& state) {
-  const auto evaluator = evodyn::make_evaluator([] { return std::make_unique<CtrnnRolloutTask>(); },
+  const auto evaluator = evodyn::make_evaluator(std::make_shared<CtrnnRolloutModel>(),
                                                 static_cast<int>(state.range(0)));
   evodyn::Rng rng(3);
   std::vector<std::vector<double>> params(500, std::vector<double>(42));
@@ -43,7 +51,7 @@ void BM_EvaluatorBatch(benchmark::State& state) {
     for (double& x : params[i]) x = rng.uniform(-16, 16);
     seeds[i] = evodyn::stream_seed(1, 0, i);
   }
-  for (auto _ : state) benchmark::DoNotOptimize(evaluator->evaluate(params, seeds).fitness.data());
+  for (auto _ : state) benchmark::DoNotOptimize(evaluator->evaluate(params, seeds).errors.data());
   state.counters["evaluations_per_second"] =
       benchmark::Counter(static_cast<double>(state.iterations() * params.size()), benchmark::Counter::kIsRate);
 }

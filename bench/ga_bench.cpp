@@ -6,7 +6,7 @@
 
 #include <numeric>
 
-#include "evodyn/ga.hpp"
+#include "evodyn/ga/genetic_algorithm.hpp"
 
 namespace evodyn {
 namespace {

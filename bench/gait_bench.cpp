@@ -5,8 +5,9 @@
 
 #include <filesystem>
 
+#include "evodyn/base/read_file.hpp"
 #include "evodyn/analysis/gait.hpp"
-#include "evodyn/atomic_file.hpp"
+#include "evodyn/io/atomic_file.hpp"
 #include "evodyn/body/insect_generator.hpp"
 
 namespace evodyn {

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "evodyn/mujoco_model.hpp"
+#include "evodyn/sim/mujoco_model.hpp"
 #include "evodyn/render/offscreen_renderer.hpp"
 
 namespace evodyn {

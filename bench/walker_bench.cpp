@@ -2,10 +2,13 @@
 // control step (network, foot pins, stability, mj_step), and whole evaluations.
 #include <benchmark/benchmark.h>
 
-#include "evodyn/config.hpp"
-#include "evodyn/ctrnn.hpp"
-#include "evodyn/mujoco_model.hpp"
-#include "evodyn/tasks/walker_task.hpp"
+#include "evodyn/experiment/experiment.hpp"
+#include "evodyn/tasks/task_list.hpp"
+#include "evodyn/config/config.hpp"
+#include "evodyn/ctrnn/ctrnn.hpp"
+#include "evodyn/sim/mujoco_model.hpp"
+#include "evodyn/tasks/walker/task.hpp"
+#include "tests/support/random_params.hpp"
 
 namespace evodyn {
 namespace {
@@ -49,25 +52,18 @@ void BM_RawMjStepPlusCtrnn(benchmark::State& state) {
 }
 BENCHMARK(BM_RawMjStepPlusCtrnn);
 
-std::vector<double> random_genome(const Task& task, std::uint64_t seed) {
-  Rng rng(seed);
-  const KindRanges ranges;
-  std::vector<double> params;
-  for (const auto& p : task.parameters()) params.push_back(rng.uniform(ranges.of(p.kind).lo, ranges.of(p.kind).hi));
-  return params;
-}
-
 // Full control steps, walked in trials of 220 time units with fresh random genomes.
 void BM_EnvStep(benchmark::State& state) {
-  const Config config = Config::defaults("walker");
-  WalkerTask task(config, true);
+  const Config config = evodyn::experiment_defaults("walker", evodyn::shipped_task_kinds());
+  const WalkerModel model(config, true);
+  WalkerEpisode episode(model);
   Rng rng(3);
   std::uint64_t seed = 1;
   long steps = 0;
   for (auto _ : state) {
-    task.configure(random_genome(task, seed++));
-    task.run(task.draw_start(rng), true, 220.0);
-    steps += std::lround(220.0 / task.body().dt());
+    episode.configure(testing::random_params(model.parameters(), seed++));
+    episode.run(model.draw_start(rng), true, 220.0);
+    steps += std::lround(220.0 / episode.body().dt());
   }
   state.SetItemsProcessed(steps);
   state.counters["us_per_step"] =
@@ -77,12 +73,13 @@ BENCHMARK(BM_EnvStep)->Unit(benchmark::kMillisecond);
 
 // Whole evaluations with a config's defaults: the GA's unit of work.
 void BM_Evaluation(benchmark::State& state, const char* task_name) {
-  const Config config = Config::defaults(task_name);
-  auto task = make_task(config);
+  const Config config = evodyn::experiment_defaults(task_name, evodyn::shipped_task_kinds());
+  const auto model = load_task_model(config, shipped_task_kinds());
+  const auto episode = model->start_episode();
   std::uint64_t seed = 1;
   for (auto _ : state) {
     Rng rng(seed);
-    benchmark::DoNotOptimize(task->evaluate(random_genome(*task, seed++), rng));
+    benchmark::DoNotOptimize(episode->evaluate(testing::random_params(model->parameters(), seed++), rng));
   }
   state.counters["evaluations_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }

@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <string>
 
-#include "evodyn/error.hpp"
-#include "evodyn/genome_file.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/io/genome_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <string>
 
-#include "evodyn/error.hpp"
-#include "evodyn/mujoco_model.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/sim/mujoco_model.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string xml(reinterpret_cast<const char*>(data), size);

@@ -4,10 +4,12 @@
 #include <filesystem>
 #include <unistd.h>
 
-#include "evodyn/atomic_file.hpp"
+#include "support/experiments.hpp"
+#include "evodyn/base/read_file.hpp"
+#include "evodyn/io/atomic_file.hpp"
 #include "evodyn/body/insect_generator.hpp"
-#include "evodyn/mujoco_model.hpp"
-#include "evodyn/task.hpp"
+#include "evodyn/sim/mujoco_model.hpp"
+#include "evodyn/eval/task.hpp"
 
 namespace evodyn {
 namespace {
@@ -32,9 +34,9 @@ class BodyGenerator : public ::testing::Test {
   }
 
   static std::unique_ptr<Task> walker_on(const fs::path& model) {
-    Config config = Config::defaults("walker");
+    Config config = evodyn::testing::defaults("walker");
     config.set("task.model", model.string());
-    return make_task(config);
+    return evodyn::testing::make_task(config);
   }
 
   // Fitness of a random genome (drawn from `seed`) with the evaluation's draws from the same seed.
@@ -66,7 +68,7 @@ TEST_F(BodyGenerator, FourAndEightLeggedBodiesEvolveWithFiftyParameters) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       const double f = fitness(*task, seed);
       EXPECT_TRUE(std::isfinite(f)) << per_side << " legs per side, seed " << seed;
-      EXPECT_LE(f, task->worst_fitness());
+      EXPECT_LE(f, task->worst_error());
     }
     const ModelPtr m = load_model(path.string());
     EXPECT_EQ(m->nu, 2 * per_side);

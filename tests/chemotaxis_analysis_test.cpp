@@ -5,7 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "evodyn/tasks/chemotaxis_analysis.hpp"
+#include "support/experiments.hpp"
+#include "evodyn/analysis/chemotaxis_behavior.hpp"
 
 namespace evodyn {
 namespace {
@@ -155,10 +156,11 @@ std::vector<double> fixed_motors(bool on) {
 }
 
 TEST(ChemotaxisBehavior, RemainsTellsStayingFromPassingThrough) {
-  Config config = Config::defaults("chemotaxis");
+  Config config = evodyn::testing::defaults("chemotaxis");
   config.set("task.architecture", std::string("single5"));
   config.set("task.duration", 4.0);
-  ChemotaxisTask task(config);
+  const ChemotaxisModel model(config);
+  ChemotaxisEpisode task(model);
   const BehaviorCriteria c;
   Rng rng(1);
 

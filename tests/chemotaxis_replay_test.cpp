@@ -8,10 +8,12 @@
 
 #include <unistd.h>
 
-#include "evodyn/atomic_file.hpp"
-#include "evodyn/plot.hpp"
-#include "evodyn/replay.hpp"
-#include "evodyn/task.hpp"
+#include "support/experiments.hpp"
+#include "evodyn/base/read_file.hpp"
+#include "evodyn/io/atomic_file.hpp"
+#include "evodyn/io/plot.hpp"
+#include "evodyn/replay/replay.hpp"
+#include "evodyn/eval/task.hpp"
 
 namespace evodyn {
 namespace {
@@ -23,10 +25,10 @@ class ChemotaxisReplay : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("chemotaxis_replay_test_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
-    GenomeRecord genome{Config::defaults("chemotaxis")};
+    GenomeRecord genome{evodyn::testing::defaults("chemotaxis")};
     genome.config.set("task.duration", 5.0);
-    const auto task = make_task(genome.config);
-    const Encoding encoding = make_encoding(genome.config, *task);
+    const auto task = evodyn::testing::make_task(genome.config);
+    const Encoding encoding = make_encoding(genome.config, task->parameters());
     Rng rng(4);
     genome.bits.resize(encoding.bit_count());
     for (auto& b : genome.bits) b = rng.bit();
@@ -45,7 +47,7 @@ TEST_F(ChemotaxisReplay, WritesSummaryTrajectoryAndFigure) {
   options.random_starts = 3;
   options.seed = 9;
   fs::create_directories(options.out);
-  find_replay("chemotaxis")(read_genome_file(genome_path_), options);
+  replay_genome(evodyn::testing::read_genome(genome_path_), options);
 
   const auto summary = nlohmann::json::parse(read_file(options.out / "summary.json"));
   ASSERT_TRUE(summary["trials"].is_array());
@@ -78,7 +80,7 @@ TEST_F(ChemotaxisReplay, ExplicitStartIsPlayedAsGiven) {
   options.out = dir_ / "explicit";
   options.starts = {{30.0, -40.0, 90.0}};
   fs::create_directories(options.out);
-  find_replay("chemotaxis")(read_genome_file(genome_path_), options);
+  replay_genome(evodyn::testing::read_genome(genome_path_), options);
   const auto summary = nlohmann::json::parse(read_file(options.out / "summary.json"));
   ASSERT_EQ(summary["trials"].size(), 1u);
   EXPECT_EQ(summary["trials"][0]["start"], nlohmann::json({30.0, -40.0, 90.0}));

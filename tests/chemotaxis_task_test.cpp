@@ -7,20 +7,21 @@
 #include <numbers>
 #include <set>
 
-#include "evodyn/tasks/chemotaxis.hpp"
+#include "support/experiments.hpp"
+#include "evodyn/tasks/chemotaxis/task.hpp"
 
 namespace evodyn {
 namespace {
 
 Config chemotaxis_config(const std::string& architecture = "bilateral6") {
-  Config config = Config::defaults("chemotaxis");
+  Config config = evodyn::testing::defaults("chemotaxis");
   config.set("task.architecture", architecture);
   return config;
 }
 
 std::vector<double> random_parameters(const Config& config, std::uint64_t seed) {
-  const auto task = make_task(config);
-  const Encoding encoding = make_encoding(config, *task);
+  const auto task = evodyn::testing::make_task(config);
+  const Encoding encoding = make_encoding(config, task->parameters());
   Rng rng(seed);
   Bits bits(encoding.bit_count());
   for (auto& b : bits) b = rng.bit();
@@ -38,10 +39,10 @@ std::vector<double> fixed_motor_parameters(bool left_on, bool right_on) {
   return p;
 }
 
-TEST(ChemotaxisTask, BilateralArchitectureHas24ParametersIn96Bits) {
+TEST(Chemotaxis, BilateralArchitectureHas24ParametersIn96Bits) {
   const Config config = chemotaxis_config();
-  const auto task = make_task(config);
-  const Encoding encoding = make_encoding(config, *task);
+  const auto task = evodyn::testing::make_task(config);
+  const Encoding encoding = make_encoding(config, task->parameters());
   EXPECT_EQ(encoding.param_count(), 24u);
   EXPECT_EQ(encoding.bit_count(), 96u);
   int taus = 0, thetas = 0, weights = 0;
@@ -55,12 +56,12 @@ TEST(ChemotaxisTask, BilateralArchitectureHas24ParametersIn96Bits) {
   EXPECT_EQ(weights, 18);
 }
 
-TEST(ChemotaxisTask, SingleSensorArchitecturesAreFullyFree) {
-  EXPECT_EQ(make_task(chemotaxis_config("single5"))->parameters().size(), 5u + 5u + 25u);
-  EXPECT_EQ(make_task(chemotaxis_config("single6"))->parameters().size(), 6u + 6u + 36u);
+TEST(Chemotaxis, SingleSensorArchitecturesAreFullyFree) {
+  EXPECT_EQ(evodyn::testing::make_task(chemotaxis_config("single5"))->parameters().size(), 5u + 5u + 25u);
+  EXPECT_EQ(evodyn::testing::make_task(chemotaxis_config("single6"))->parameters().size(), 6u + 6u + 36u);
 }
 
-TEST(ChemotaxisTask, BilateralNetworkIsMirrorSymmetric) {
+TEST(Chemotaxis, BilateralNetworkIsMirrorSymmetric) {
   const Config config = chemotaxis_config();
   Ctrnn net;
   build_chemotaxis_network(ChemotaxisArchitecture::Bilateral6, random_parameters(config, 3), net);
@@ -77,23 +78,24 @@ TEST(ChemotaxisTask, BilateralNetworkIsMirrorSymmetric) {
   EXPECT_LE(distinct.size(), 18u);
 }
 
-TEST(ChemotaxisTask, FieldSpansFiveDecadesFromCentreToFarthestCorner) {
-  ChemotaxisAgent agent(chemotaxis_config());
-  const ChemotaxisArena& a = agent.arena();
-  const ChemicalField& field = agent.field();
+TEST(Chemotaxis, FieldSpansFiveDecadesFromCentreToFarthestCorner) {
+  const ChemotaxisModel model(chemotaxis_config());
+  const ChemotaxisArena& a = model.arena();
+  const ChemicalField& field = model.field();
   EXPECT_DOUBLE_EQ(field.intensity(a.patch_x, a.patch_y), 1.0);
   EXPECT_NEAR(field.intensity(a.half_width, a.half_width) / 1e-5, 1.0, 1e-9);
   EXPECT_NEAR(field.core_radius, 0.973, 5e-4);  // the calibration of the design notes
   // Inverse square far from the core: doubling the distance quarters the intensity.
   EXPECT_NEAR(field.intensity(100, 0) / field.intensity(200, 0), 4.0, 1e-3);
   // The log transform maps the span onto [0, gain].
-  const SensorModel& s = agent.sensor_model();
+  const SensorModel& s = model.sensor_model();
   EXPECT_NEAR(s.input(1.0), s.gain, 1e-12);
   EXPECT_NEAR(s.input(1e-5), 0.0, 1e-12);
 }
 
-TEST(ChemotaxisTask, ZeroMotorOutputStaysPut) {
-  ChemotaxisAgent agent(chemotaxis_config("single5"));
+TEST(Chemotaxis, ZeroMotorOutputStaysPut) {
+  const ChemotaxisModel model(chemotaxis_config("single5"));
+  ChemotaxisAgent agent(model);
   agent.set_parameters(fixed_motor_parameters(false, false));
   agent.reset({50, -30, 0.3}, std::vector<double>(5, 0.0));
   for (int s = 0; s < 200; ++s) agent.step();
@@ -102,8 +104,9 @@ TEST(ChemotaxisTask, ZeroMotorOutputStaysPut) {
   EXPECT_DOUBLE_EQ(agent.heading(), 0.3);
 }
 
-TEST(ChemotaxisTask, EqualMotorsGoStraightAtTopSpeed) {
-  ChemotaxisAgent agent(chemotaxis_config("single5"));
+TEST(Chemotaxis, EqualMotorsGoStraightAtTopSpeed) {
+  const ChemotaxisModel model(chemotaxis_config("single5"));
+  ChemotaxisAgent agent(model);
   const mjModel* m = agent.model();
   const double top_speed = 2 * m->actuator_gear[0] / m->dof_damping[0];
   EXPECT_NEAR(top_speed, 10.0, 1e-12);
@@ -120,9 +123,10 @@ TEST(ChemotaxisTask, EqualMotorsGoStraightAtTopSpeed) {
   EXPECT_NEAR(agent.heading(), heading, 1e-9);
 }
 
-TEST(ChemotaxisTask, StrongerMotorTurnsTowardTheWeakerSide) {
+TEST(Chemotaxis, StrongerMotorTurnsTowardTheWeakerSide) {
   for (bool right_on : {true, false}) {
-    ChemotaxisAgent agent(chemotaxis_config("single5"));
+    const ChemotaxisModel model(chemotaxis_config("single5"));
+    ChemotaxisAgent agent(model);
     const mjModel* m = agent.model();
     // One motor on: torque = gear * half the motor separation, over the hinge damping.
     const double lever = std::abs(m->site_pos[3 * mj_name2id(m, mjOBJ_SITE, "motor_left") + 1]);
@@ -138,8 +142,9 @@ TEST(ChemotaxisTask, StrongerMotorTurnsTowardTheWeakerSide) {
   }
 }
 
-TEST(ChemotaxisTask, ArenaClampsTheCentreInside) {
-  ChemotaxisAgent agent(chemotaxis_config("single5"));
+TEST(Chemotaxis, ArenaClampsTheCentreInside) {
+  const ChemotaxisModel model(chemotaxis_config("single5"));
+  ChemotaxisAgent agent(model);
   agent.set_parameters(fixed_motor_parameters(true, true));
   agent.reset({0, 0, 0}, std::vector<double>(5, 0.0));
   for (int s = 0; s < 400; ++s) agent.step();
@@ -147,10 +152,11 @@ TEST(ChemotaxisTask, ArenaClampsTheCentreInside) {
   EXPECT_NEAR(agent.y(), 0.0, 1e-12);
 }
 
-TEST(ChemotaxisTask, MirroredStartGivesMirroredTrajectory) {
+TEST(Chemotaxis, MirroredStartGivesMirroredTrajectory) {
   const Config config = chemotaxis_config();
   const auto params = random_parameters(config, 11);
-  ChemotaxisAgent agent(config), mirrored(config);
+  const ChemotaxisModel model(config);
+  ChemotaxisAgent agent(model), mirrored(model);
   agent.set_parameters(params);
   mirrored.set_parameters(params);
   const std::vector<double> states = {0.3, -0.7, 0.1, 0.9, -0.4, 0.2};
@@ -171,23 +177,23 @@ TEST(ChemotaxisTask, MirroredStartGivesMirroredTrajectory) {
   EXPECT_GT(moved, 1.0);  // the comparison means something only if the agent moved
 }
 
-TEST(ChemotaxisTask, EvaluateIsDeterministicForASeed) {
+TEST(Chemotaxis, EvaluateIsDeterministicForASeed) {
   const Config config = chemotaxis_config();
   const auto params = random_parameters(config, 5);
-  const auto task = make_task(config);
+  const auto task = evodyn::testing::make_task(config);
   Rng a(99), b(99), c(100);
   const double first = task->evaluate(params, a);
   EXPECT_EQ(first, task->evaluate(params, b));
   EXPECT_NE(first, task->evaluate(params, c));  // neuron states are random per trial
   EXPECT_GE(first, 0.0);
-  EXPECT_LE(first, task->worst_fitness());
+  EXPECT_LE(first, task->worst_error());
 }
 
-TEST(ChemotaxisTask, DefaultStartsAlternateCornersAndAxesAndFaceThePatchFromEverySide) {
+TEST(Chemotaxis, DefaultStartsAlternateCornersAndAxesAndFaceThePatchFromEverySide) {
   const Config config = chemotaxis_config();
-  ChemotaxisTask task(config);
+  const ChemotaxisModel task(config);
   ASSERT_EQ(task.starts().size(), 8u);
-  const double h = task.agent().arena().half_width;
+  const double h = task.arena().half_width;
   const double degree = std::numbers::pi / 180;
   for (std::size_t k = 0; k < 8; ++k) {
     const auto& s = task.starts()[k];
@@ -205,11 +211,11 @@ TEST(ChemotaxisTask, DefaultStartsAlternateCornersAndAxesAndFaceThePatchFromEver
   EXPECT_EQ(task.steps(), 1000);
 }
 
-TEST(ChemotaxisTask, GeneratedStartsBeyondTheArenaAreClampedInside) {
+TEST(Chemotaxis, GeneratedStartsBeyondTheArenaAreClampedInside) {
   Config config = chemotaxis_config();
   config.set("task.start_distance", std::vector<double>{1.2});
-  ChemotaxisTask task(config);
-  const double limit = task.agent().arena().limit();
+  const ChemotaxisModel task(config);
+  const double limit = task.arena().limit();
   for (const auto& s : task.starts()) {
     EXPECT_LE(std::abs(s.x), limit + 1e-12);
     EXPECT_LE(std::abs(s.y), limit + 1e-12);
@@ -217,13 +223,13 @@ TEST(ChemotaxisTask, GeneratedStartsBeyondTheArenaAreClampedInside) {
   EXPECT_NEAR(std::abs(task.starts()[0].x), limit, 1e-12);  // the corner start sits on the clamp
 }
 
-TEST(ChemotaxisTask, AnEmptyStartDistanceListNamesTheKey) {
+TEST(Chemotaxis, AnEmptyStartDistanceListNamesTheKey) {
   Config config = chemotaxis_config();
   config.set("task.start_distance", std::vector<double>{});
   EXPECT_THROW(
       {
         try {
-          ChemotaxisTask task(config);
+          const ChemotaxisModel task(config);
         } catch (const Error& e) {
           EXPECT_NE(std::string(e.what()).find("task.start_distance"), std::string::npos);
           throw;
@@ -232,11 +238,11 @@ TEST(ChemotaxisTask, AnEmptyStartDistanceListNamesTheKey) {
       Error);
 }
 
-TEST(ChemotaxisTask, MalformedStartsNameTheKey) {
+TEST(Chemotaxis, MalformedStartsNameTheKey) {
   Config config = chemotaxis_config();
   config.set("task.starts", std::vector<double>{1, 2, 3, 4});
   try {
-    ChemotaxisTask task(config);
+    const ChemotaxisModel task(config);
     FAIL() << "expected an error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("task.starts"), std::string::npos);

@@ -1,9 +1,10 @@
-#include "evodyn/config.hpp"
+#include "support/experiments.hpp"
+#include "evodyn/config/config.hpp"
 
 #include <gtest/gtest.h>
 
-#include "evodyn/config_toml.hpp"
-#include "evodyn/error.hpp"
+#include "evodyn/config/config_toml.hpp"
+#include "evodyn/base/error.hpp"
 #include "support/noisy_sphere_task.hpp"
 
 namespace evodyn {
@@ -22,28 +23,28 @@ const std::string kBase = "[task]\nname = \"noisy_sphere\"\n";
 
 TEST(Config, UnknownKeyIsAnErrorNamingFileAndKey) {
   const std::string message =
-      error_of([] { Config::from_toml_string(kBase + "[ga]\nmutation_rat = 0.1\n", "exp.toml"); });
+      error_of([] { evodyn::testing::config_from_toml(kBase + "[ga]\nmutation_rat = 0.1\n", "exp.toml"); });
   EXPECT_NE(message.find("exp.toml"), std::string::npos) << message;
   EXPECT_NE(message.find("ga.mutation_rat"), std::string::npos) << message;
   EXPECT_NE(message.find("unknown key"), std::string::npos) << message;
 }
 
 TEST(Config, WrongTypeAndOutOfRangeValuesAreErrorsNamingTheKey) {
-  const std::string type = error_of([] { Config::from_toml_string(kBase + "[ga]\npopulation_size = \"many\"\n", "e.toml"); });
+  const std::string type = error_of([] { evodyn::testing::config_from_toml(kBase + "[ga]\npopulation_size = \"many\"\n", "e.toml"); });
   EXPECT_NE(type.find("ga.population_size: must be an integer"), std::string::npos) << type;
-  const std::string range = error_of([] { Config::from_toml_string(kBase + "[ga]\nmutation_rate = 1.5\n", "e.toml"); });
+  const std::string range = error_of([] { evodyn::testing::config_from_toml(kBase + "[ga]\nmutation_rate = 1.5\n", "e.toml"); });
   EXPECT_NE(range.find("e.toml: ga.mutation_rate: must be in [0, 1]"), std::string::npos) << range;
-  const std::string choice = error_of([] { Config::from_toml_string(kBase + "[ga]\nmode = \"annealing\"\n", "e.toml"); });
+  const std::string choice = error_of([] { evodyn::testing::config_from_toml(kBase + "[ga]\nmode = \"annealing\"\n", "e.toml"); });
   EXPECT_NE(choice.find("ga.mode"), std::string::npos) << choice;
 }
 
 TEST(Config, TomlSyntaxErrorNamesFileAndLine) {
-  const std::string message = error_of([] { Config::from_toml_string(kBase + "[ga]\nmutation_rate = = 2\n", "bad.toml"); });
+  const std::string message = error_of([] { evodyn::testing::config_from_toml(kBase + "[ga]\nmutation_rate = = 2\n", "bad.toml"); });
   EXPECT_EQ(message.rfind("bad.toml:4:", 0), 0u) << message;
 }
 
 TEST(Config, SetParsesEveryValueType) {
-  Config c = Config::from_toml_string(kBase, "e.toml");
+  Config c = evodyn::testing::config_from_toml(kBase, "e.toml");
   c.set_from_string("ga.population_size=64");
   c.set_from_string("ga.mutation_rate=0.008");
   c.set_from_string("ga.dpe=false");
@@ -68,13 +69,13 @@ TEST(Config, SetParsesEveryValueType) {
 }
 
 TEST(Config, WrittenTomlReadsBackToTheSameValues) {
-  Config c = Config::from_toml_string(kBase, "e.toml");
+  Config c = evodyn::testing::config_from_toml(kBase, "e.toml");
   c.set_from_string("task.label=\"quote \\\" backslash \\\\ tab\t\"");
   c.set_from_string("ga.mutation_rate=0.1");        // not exactly representable
   c.set_from_string("ga.sigma_scaling=2");          // integral real must stay real
   c.set_from_string("encoding.threshold_range=[-4, 1e-7]");
   const std::string toml = config_to_toml(c);
-  const Config back = Config::from_toml_string(toml, "written.toml");
+  const Config back = evodyn::testing::config_from_toml(toml, "written.toml");
   EXPECT_EQ(back.to_json(), c.to_json()) << toml;
 }
 

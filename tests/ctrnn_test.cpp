@@ -1,10 +1,10 @@
-#include "evodyn/ctrnn.hpp"
+#include "evodyn/ctrnn/ctrnn.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "evodyn/error.hpp"
+#include "evodyn/base/error.hpp"
 
 namespace evodyn {
 namespace {

@@ -4,8 +4,9 @@
 #include <cmath>
 #include <vector>
 
-#include "evodyn/error.hpp"
-#include "evodyn/task.hpp"
+#include "support/experiments.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/eval/task.hpp"
 #include "evodyn/tasks/dejong.hpp"
 
 namespace evodyn {
@@ -53,9 +54,9 @@ class DeJongConfig : public testing::TestWithParam<Case> {};
 
 TEST_P(DeJongConfig, LoadsWithTheStandardDomainAndBitCount) {
   const Case c = GetParam();
-  const Config config = Config::load_file(std::string(EVODYN_SOURCE_DIR "/configs/") + c.name + ".toml");
-  const auto task = make_task(config);
-  const Encoding encoding = make_encoding(config, *task);
+  const Config config = evodyn::testing::load_config(std::string(EVODYN_SOURCE_DIR "/configs/") + c.name + ".toml");
+  const auto task = evodyn::testing::make_task(config);
+  const Encoding encoding = make_encoding(config, task->parameters());
   EXPECT_EQ(encoding.param_count(), c.variables);
   EXPECT_EQ(encoding.bit_count(), c.bits);
   for (const Interval& i : encoding.intervals()) {
@@ -65,14 +66,14 @@ TEST_P(DeJongConfig, LoadsWithTheStandardDomainAndBitCount) {
   // The worst fitness bounds the function on its domain.
   Rng rng(1);
   const std::vector<double> corner(c.variables, c.bound);
-  EXPECT_GE(task->worst_fitness(), task->evaluate(corner, rng) - 10.0);
+  EXPECT_GE(task->worst_error(), task->evaluate(corner, rng) - 10.0);
 }
 
 TEST_P(DeJongConfig, RefusesAnotherDomain) {
-  Config config = Config::load_file(std::string(EVODYN_SOURCE_DIR "/configs/") + GetParam().name + ".toml");
+  Config config = evodyn::testing::load_config(std::string(EVODYN_SOURCE_DIR "/configs/") + GetParam().name + ".toml");
   config.set_from_string("encoding.weight_range=[-16.0, 16.0]");
   try {
-    make_task(config);
+    evodyn::testing::make_task(config);
     FAIL() << "accepted the wrong domain";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("encoding.weight_range"), std::string::npos) << e.what();

@@ -1,4 +1,6 @@
-#include "evodyn/run.hpp"
+#include "support/experiments.hpp"
+#include "evodyn/base/read_file.hpp"
+#include "evodyn/run/evolution_run.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -6,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "evodyn/atomic_file.hpp"
-#include "evodyn/genome_file.hpp"
+#include "evodyn/io/atomic_file.hpp"
+#include "evodyn/io/genome_file.hpp"
 #include "support/noisy_sphere_task.hpp"
 
 namespace evodyn {
@@ -16,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 Config small_experiment() {
-  Config c = Config::defaults("noisy_sphere");
+  Config c = evodyn::testing::defaults("noisy_sphere");
   c.set_from_string("task.dimensions=5");
   c.set_from_string("task.noise=0.5");
   c.set_from_string("task.diverge_above=14");  // the top level of parameter 0 blows up
@@ -62,7 +64,7 @@ class EvolutionRunTest : public ::testing::Test {
 };
 
 TEST_F(EvolutionRunTest, WritesEveryFileWithTheDocumentedContents) {
-  const RunSummary s = start_run(small_experiment(), root_ / "run", serial_);
+  const RunSummary s = start_run(small_experiment(), root_ / "run", testing::test_tasks(), serial_);
   EXPECT_TRUE(s.finished);
   EXPECT_EQ(s.trials, 750);
   EXPECT_EQ(s.generations, 25);
@@ -79,7 +81,7 @@ TEST_F(EvolutionRunTest, WritesEveryFileWithTheDocumentedContents) {
   ASSERT_EQ(rows.size(), 25u);
   EXPECT_EQ(rows.back().substr(0, rows.back().find(',', 3)), "24,750");
 
-  const GenomeRecord best = read_genome_file(root_ / "run" / "best.json");
+  const GenomeRecord best = evodyn::testing::read_genome(root_ / "run" / "best.json");
   EXPECT_EQ(best.fitness, s.selected_fitness);
   ASSERT_TRUE(best.rescored_mean.has_value());
   EXPECT_EQ(best.rescore_draws, 40);
@@ -100,7 +102,7 @@ TEST_F(EvolutionRunTest, WritesEveryFileWithTheDocumentedContents) {
 }
 
 TEST_F(EvolutionRunTest, DpeLogHasOneLinePerZoom) {
-  start_run(small_experiment(), root_ / "run", serial_);
+  start_run(small_experiment(), root_ / "run", testing::test_tasks(), serial_);
   const std::string dpe = read_file(root_ / "run" / "dpe.log");
   const auto lines = std::count(dpe.begin(), dpe.end(), '\n');
   const auto checkpoint = nlohmann::json::parse(read_file(root_ / "run" / "checkpoint.json"));
@@ -110,30 +112,30 @@ TEST_F(EvolutionRunTest, DpeLogHasOneLinePerZoom) {
 }
 
 TEST_F(EvolutionRunTest, ResultsDoNotDependOnTheThreadCount) {
-  start_run(small_experiment(), root_ / "one", serial_);
-  start_run(small_experiment(), root_ / "two", threaded_);
+  start_run(small_experiment(), root_ / "one", testing::test_tasks(), serial_);
+  start_run(small_experiment(), root_ / "two", testing::test_tasks(), threaded_);
   expect_same_results(root_ / "one", root_ / "two");
   const auto log = read_file(root_ / "one" / "log.csv");
   EXPECT_NE(log.find(",1,"), std::string::npos) << "some genomes should have diverged";
 }
 
 TEST_F(EvolutionRunTest, PausedAndResumedRunEndsBitIdenticalToAnUninterruptedOne) {
-  start_run(small_experiment(), root_ / "whole", serial_);
+  start_run(small_experiment(), root_ / "whole", testing::test_tasks(), serial_);
   RunOptions pause = threaded_;
   pause.pause_after_generations = 7;
-  const RunSummary first = start_run(small_experiment(), root_ / "parts", pause);
+  const RunSummary first = start_run(small_experiment(), root_ / "parts", testing::test_tasks(), pause);
   EXPECT_FALSE(first.finished);
   EXPECT_EQ(first.generations, 7);
   pause.threads = 1;
   pause.pause_after_generations = 9;
-  EXPECT_EQ(resume_run(root_ / "parts", pause).generations, 16);
+  EXPECT_EQ(resume_run(root_ / "parts", testing::test_tasks(), pause).generations, 16);
   // A crash between generations: the last copy of the folder is all there is.
   fs::copy(root_ / "parts", root_ / "copy");
-  const RunSummary last = resume_run(root_ / "copy", threaded_);
+  const RunSummary last = resume_run(root_ / "copy", testing::test_tasks(), threaded_);
   EXPECT_TRUE(last.finished);
   expect_same_results(root_ / "whole", root_ / "copy");
 
-  const RunSummary again = resume_run(root_ / "copy", serial_);
+  const RunSummary again = resume_run(root_ / "copy", testing::test_tasks(), serial_);
   EXPECT_TRUE(again.was_already_finished);
   EXPECT_EQ(again.trials, last.trials);
   EXPECT_EQ(again.rescored_mean, last.rescored_mean);
@@ -142,13 +144,13 @@ TEST_F(EvolutionRunTest, PausedAndResumedRunEndsBitIdenticalToAnUninterruptedOne
 TEST_F(EvolutionRunTest, ACorruptOrMissingCheckpointIsAnErrorNamingTheFile) {
   RunOptions pause = serial_;
   pause.pause_after_generations = 2;
-  start_run(small_experiment(), root_ / "run", pause);
+  start_run(small_experiment(), root_ / "run", testing::test_tasks(), pause);
   const fs::path checkpoint = root_ / "run" / "checkpoint.json";
   const std::string text = read_file(checkpoint);
   for (const std::string& bad : {text.substr(0, text.size() / 2), std::string("{\"format\": \"evodyn-checkpoint\"}")}) {
     write_file_atomically(checkpoint, bad);
     try {
-      resume_run(root_ / "run", serial_);
+      resume_run(root_ / "run", testing::test_tasks(), serial_);
       ADD_FAILURE() << "expected an error";
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find(checkpoint.string()), std::string::npos) << e.what();
@@ -156,14 +158,14 @@ TEST_F(EvolutionRunTest, ACorruptOrMissingCheckpointIsAnErrorNamingTheFile) {
     }
   }
   fs::remove(checkpoint);
-  EXPECT_THROW(resume_run(root_ / "run", serial_), Error);
+  EXPECT_THROW(resume_run(root_ / "run", testing::test_tasks(), serial_), Error);
 }
 
 TEST_F(EvolutionRunTest, StartingIntoAFolderThatHoldsARunIsRefused) {
   RunOptions pause = serial_;
   pause.pause_after_generations = 1;
-  start_run(small_experiment(), root_ / "run", pause);
-  EXPECT_THROW(start_run(small_experiment(), root_ / "run", serial_), Error);
+  start_run(small_experiment(), root_ / "run", testing::test_tasks(), pause);
+  EXPECT_THROW(start_run(small_experiment(), root_ / "run", testing::test_tasks(), serial_), Error);
 }
 
 }  // namespace

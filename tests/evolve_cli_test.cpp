@@ -8,7 +8,8 @@
 #include <sstream>
 #include <thread>
 
-#include "evodyn/atomic_file.hpp"
+#include "evodyn/base/read_file.hpp"
+#include "evodyn/io/atomic_file.hpp"
 #include "support/cli_runner.hpp"
 
 namespace {

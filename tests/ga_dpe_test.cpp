@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "evodyn/ga.hpp"
+#include "evodyn/ga/genetic_algorithm.hpp"
 #include "evodyn/ga/dpe.hpp"
 
 namespace evodyn {

@@ -6,9 +6,10 @@
 #include <functional>
 #include <set>
 
-#include "evodyn/error.hpp"
-#include "evodyn/ga.hpp"
-#include "evodyn/task.hpp"
+#include "support/experiments.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/ga/genetic_algorithm.hpp"
+#include "evodyn/eval/task.hpp"
 
 namespace evodyn {
 namespace {
@@ -262,7 +263,7 @@ TEST(GaRun, RejectsAStateOfAnotherShape) {
 }
 
 TEST(GaSettings, ReadsTheGaKeysAndRejectsUnknownOptionLetters) {
-  Config config = Config::defaults("dejong_f1");
+  Config config = evodyn::testing::defaults("dejong_f1");
   const GaSettings paper = GaSettings::from_config(config);
   EXPECT_EQ(paper.population_size, 500);
   EXPECT_EQ(paper.total_trials, 48000);
@@ -287,8 +288,8 @@ TEST(GaSettings, ReadsTheGaKeysAndRejectsUnknownOptionLetters) {
 }
 
 TEST(GaRun, FindsTheMinimumOfDeJongF1WithinTenThousandTrials) {
-  const Config config = Config::load_file(EVODYN_SOURCE_DIR "/configs/dejong_f1.toml");
-  const auto task = make_task(config);
+  const Config config = evodyn::testing::load_config(EVODYN_SOURCE_DIR "/configs/dejong_f1.toml");
+  const auto task = evodyn::testing::make_task(config);
   int successes = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     GeneticAlgorithm ga(GaSettings::from_config(config), make_encoding(config, *task), seed);

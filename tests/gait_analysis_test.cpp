@@ -6,9 +6,9 @@
 #include <map>
 
 #include "evodyn/analysis/gait.hpp"
-#include "evodyn/error.hpp"
-#include "evodyn/plot.hpp"
-#include "evodyn/rng.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/io/plot.hpp"
+#include "evodyn/base/rng.hpp"
 
 namespace evodyn {
 namespace {

@@ -7,11 +7,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "evodyn/atomic_file.hpp"
-#include "evodyn/encoding.hpp"
-#include "evodyn/genome_file.hpp"
-#include "evodyn/plot.hpp"
-#include "evodyn/task.hpp"
+#include "support/experiments.hpp"
+#include "evodyn/io/atomic_file.hpp"
+#include "evodyn/genome/encoding.hpp"
+#include "evodyn/io/genome_file.hpp"
+#include "evodyn/io/plot.hpp"
+#include "evodyn/eval/task.hpp"
 
 namespace evodyn {
 namespace {
@@ -44,9 +45,9 @@ class GaitCli : public ::testing::Test {
 
   // A random walker genome saved like best.json.
   fs::path random_walker_genome() {
-    Config config = Config::defaults("walker");
-    const auto task = make_task(config);
-    const Encoding encoding = make_encoding(config, *task);
+    Config config = evodyn::testing::defaults("walker");
+    const auto task = evodyn::testing::make_task(config);
+    const Encoding encoding = make_encoding(config, task->parameters());
     Rng rng(11);
     Bits bits(encoding.bit_count());
     for (auto& b : bits) b = rng.bit();
@@ -124,9 +125,9 @@ TEST_F(GaitCli, BadBodyOptionsFailWithOneLine) {
 }
 
 TEST_F(GaitCli, AnalyzeGaitRejectsOtherTasks) {
-  Config config = Config::defaults("chemotaxis");
-  const auto task = make_task(config);
-  const Encoding encoding = make_encoding(config, *task);
+  Config config = evodyn::testing::defaults("chemotaxis");
+  const auto task = evodyn::testing::make_task(config);
+  const Encoding encoding = make_encoding(config, task->parameters());
   Bits bits(encoding.bit_count(), 0);
   const GenomeRecord record{config, bits, encoding.decode(bits), {}, encoding.intervals()};
   const fs::path path = dir_ / "chemo.json";

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "evodyn/analysis/gait_tally.hpp"
-#include "evodyn/error.hpp"
+#include "evodyn/base/error.hpp"
 
 namespace evodyn {
 namespace {

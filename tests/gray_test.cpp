@@ -3,8 +3,8 @@
 
 #include <bit>
 
-#include "evodyn/encoding.hpp"
-#include "evodyn/gray.hpp"
+#include "evodyn/genome/encoding.hpp"
+#include "evodyn/genome/gray.hpp"
 
 namespace evodyn {
 namespace {

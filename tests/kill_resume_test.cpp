@@ -8,8 +8,9 @@
 #include <sstream>
 #include <thread>
 
-#include "evodyn/atomic_file.hpp"
-#include "evodyn/rng.hpp"
+#include "evodyn/base/read_file.hpp"
+#include "evodyn/io/atomic_file.hpp"
+#include "evodyn/base/rng.hpp"
 #include "support/cli_runner.hpp"
 
 namespace {

@@ -6,14 +6,16 @@
 #include <filesystem>
 #include <sstream>
 
-#include "evodyn/atomic_file.hpp"
-#include "evodyn/config.hpp"
-#include "evodyn/error.hpp"
-#include "evodyn/evaluator.hpp"
-#include "evodyn/mujoco_model.hpp"
-#include "evodyn/rng.hpp"
-#include "evodyn/run.hpp"
-#include "evodyn/task.hpp"
+#include "support/experiments.hpp"
+#include "evodyn/base/read_file.hpp"
+#include "evodyn/io/atomic_file.hpp"
+#include "evodyn/config/config.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/eval/evaluator.hpp"
+#include "evodyn/sim/mujoco_model.hpp"
+#include "evodyn/base/rng.hpp"
+#include "evodyn/run/evolution_run.hpp"
+#include "evodyn/eval/task.hpp"
 
 namespace {
 
@@ -51,7 +53,7 @@ class MujocoDivergence : public ::testing::Test {
   }
 
   evodyn::Config config() const {
-    evodyn::Config c = evodyn::Config::load_file((kSource / "configs" / "chemotaxis.toml").string());
+    evodyn::Config c = evodyn::testing::load_config((kSource / "configs" / "chemotaxis.toml").string());
     c.set("task.model", (root_ / "overpowered.xml").string());
     c.set("task.duration", 5.0);
     return c;
@@ -59,7 +61,7 @@ class MujocoDivergence : public ::testing::Test {
 
   // Every neuron unconnected, time constants 1, all thresholds `threshold`: the motor
   // outputs settle at sigmoid(threshold).
-  static std::vector<double> uniform_controller(const evodyn::Task& task, double threshold) {
+  static std::vector<double> uniform_controller(const evodyn::testing::TestTask& task, double threshold) {
     std::vector<double> params;
     for (const auto& spec : task.parameters())
       params.push_back(spec.kind == evodyn::ParamKind::TimeConstant ? 1.0
@@ -71,19 +73,19 @@ class MujocoDivergence : public ::testing::Test {
   fs::path root_, previous_dir_;
 };
 
-TEST_F(MujocoDivergence, ABlownUpGenomeGetsTheWorstFitnessAndIsCounted) {
+TEST_F(MujocoDivergence, ABlownUpGenomeGetsTheWorstErrorAndIsCounted) {
   const evodyn::Config overpowered = config();
   evodyn::Config normal = overpowered;
   normal.set("task.model", std::string("chemotaxis.xml"));
-  const auto task = evodyn::make_task(overpowered);
+  const auto task = evodyn::testing::make_task(overpowered);
   const std::vector<std::vector<double>> params(3, uniform_controller(*task, 4.0));
   const std::vector<std::uint64_t> seeds = {1, 2, 3};
   const std::size_t warnings_before = evodyn::mujoco_warning_count();
   for (int threads : {1, 2}) {
-    const auto blown = evodyn::make_evaluator([&] { return evodyn::make_task(overpowered); }, threads)->evaluate(params, seeds);
+    const auto blown = evodyn::make_evaluator(task->shared_model(), threads)->evaluate(params, seeds);
     EXPECT_EQ(blown.diverged, 3u) << threads << " threads";
-    for (double f : blown.fitness) EXPECT_EQ(f, task->worst_fitness());
-    const auto calm = evodyn::make_evaluator([&] { return evodyn::make_task(normal); }, threads)->evaluate(params, seeds);
+    for (double f : blown.errors) EXPECT_EQ(f, task->worst_error());
+    const auto calm = evodyn::make_evaluator(evodyn::testing::make_task(normal)->shared_model(), threads)->evaluate(params, seeds);
     EXPECT_EQ(calm.diverged, 0u) << "the same controllers on the shipped body";
   }
   EXPECT_GT(evodyn::mujoco_warning_count(), warnings_before) << "MuJoCo's bad-qacc warning reaches the counter";
@@ -94,7 +96,7 @@ TEST_F(MujocoDivergence, ARunWithDivergingGenomesCompletesAndLogsThem) {
   c.set("ga.total_trials", std::int64_t{60});
   c.set("ga.population_size", std::int64_t{20});
   c.set("run.rescore_draws", std::int64_t{2});
-  const evodyn::RunSummary s = evodyn::start_run(c, root_ / "run", {.threads = 2});
+  const evodyn::RunSummary s = evodyn::start_run(c, root_ / "run", evodyn::testing::test_tasks(), {.threads = 2});
   EXPECT_TRUE(s.finished);
   EXPECT_EQ(s.trials, 60);
 
@@ -112,7 +114,7 @@ TEST_F(MujocoDivergence, ARunWithDivergingGenomesCompletesAndLogsThem) {
   }
   EXPECT_EQ(rows, 3);
   EXPECT_EQ(diverged, 60) << "every controller blows this body up";
-  EXPECT_EQ(s.selected_fitness, evodyn::make_task(c)->worst_fitness());
+  EXPECT_EQ(s.selected_fitness, evodyn::testing::make_task(c)->worst_error());
 }
 
 // An error inside MuJoCo (here: its stack overflows while stepping) becomes an

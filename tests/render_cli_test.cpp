@@ -9,17 +9,18 @@
 #include <filesystem>
 #include <fstream>
 
-#include "evodyn/genome_file.hpp"
+#include "support/experiments.hpp"
+#include "evodyn/io/genome_file.hpp"
 #include "evodyn/render/offscreen_renderer.hpp"
 #include "evodyn/render/png_file.hpp"
-#include "evodyn/task.hpp"
+#include "evodyn/eval/task.hpp"
 #include "support/pixel_centroid.hpp"
 
 namespace evodyn {
 namespace {
 
 Config single_sensor_config() {
-  Config config = Config::defaults("chemotaxis");
+  Config config = evodyn::testing::defaults("chemotaxis");
   config.set("task.architecture", std::string("single5"));
   return config;
 }
@@ -79,7 +80,7 @@ class ProjectionCheck : public StepObserver {
 };
 
 TEST(RenderChemotaxis, AgentIsDrawnWhereTheSimulationPutsIt) {
-  const auto task = make_task(single_sensor_config());
+  const auto task = evodyn::testing::make_task(single_sensor_config());
   ProjectionCheck check;
   Rng rng(1);
   task->play(straight_ahead_parameters(), rng, 0, check);

@@ -6,8 +6,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "evodyn/error.hpp"
-#include "evodyn/mujoco_model.hpp"
+#include "support/experiments.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/sim/mujoco_model.hpp"
 #include "evodyn/render/offscreen_renderer.hpp"
 #include "evodyn/render/png_file.hpp"
 #include "evodyn/render/render_episode.hpp"
@@ -273,7 +274,7 @@ class SlidingBoxTask : public Task {
   SlidingBoxTask() : model_(load_model_from_string(kScene, "render fixture")), data_(make_data(model_.get())) {}
   const std::vector<ParamSpec>& parameters() const override { return params_; }
   double evaluate(std::span<const double>, Rng&) override { return 0.0; }
-  double worst_fitness() const override { return 1.0; }
+  double worst_error() const override { return 1.0; }
   void play(std::span<const double>, Rng&, int, StepObserver& observer) override {
     mj_resetData(model_.get(), data_.get());
     for (int step = 0; step <= 20; ++step) {

@@ -5,7 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "evodyn/atomic_file.hpp"
+#include "evodyn/base/read_file.hpp"
+#include "evodyn/io/atomic_file.hpp"
 #include "support/cli_runner.hpp"
 
 namespace {

@@ -6,10 +6,12 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "evodyn/atomic_file.hpp"
-#include "evodyn/error.hpp"
-#include "evodyn/run.hpp"
-#include "evodyn/task.hpp"
+#include "support/experiments.hpp"
+#include "evodyn/base/read_file.hpp"
+#include "evodyn/io/atomic_file.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/run/evolution_run.hpp"
+#include "evodyn/eval/task.hpp"
 #include "support/noisy_sphere_task.hpp"
 
 namespace evodyn {
@@ -42,7 +44,7 @@ class RunFingerprint : public ::testing::Test {
   }
 
   static Config leg_on(const fs::path& model) {
-    Config c = Config::defaults("leg");
+    Config c = evodyn::testing::defaults("leg");
     c.set("task.model", model.string());
     c.set_from_string("task.duration=10");
     c.set_from_string("ga.population_size=10");
@@ -53,7 +55,7 @@ class RunFingerprint : public ::testing::Test {
     return c;
   }
 
-  static std::string fingerprint_of(const fs::path& model) { return make_task(leg_on(model))->fingerprint(); }
+  static std::string fingerprint_of(const fs::path& model) { return evodyn::testing::make_task(leg_on(model))->fingerprint(); }
 
   fs::path dir_;
   std::string shipped_;
@@ -67,7 +69,7 @@ TEST_F(RunFingerprint, FollowsTheSimulationNotTheFileText) {
   EXPECT_EQ(fingerprint_of(body("commented.xml", commented)), shipped);
   const std::string decayed = replaced(shipped_, R"(axis="1 0 0" damping="0.5")", R"(axis="1 0 0" damping="0.6")");
   EXPECT_NE(fingerprint_of(body("decayed.xml", decayed)), shipped);
-  EXPECT_EQ(make_task(Config::defaults("noisy_sphere"))->fingerprint(), "") << "a task without files";
+  EXPECT_EQ(evodyn::testing::make_task(evodyn::testing::defaults("noisy_sphere"))->fingerprint(), "") << "a task without files";
 }
 
 TEST_F(RunFingerprint, ResumingOnAnEditedBodyIsRefusedWithOneLine) {
@@ -75,13 +77,13 @@ TEST_F(RunFingerprint, ResumingOnAnEditedBodyIsRefusedWithOneLine) {
   const fs::path run = dir_ / "run";
   RunOptions pause{1};
   pause.pause_after_generations = 1;
-  EXPECT_FALSE(start_run(leg_on(model), run, pause).finished);
+  EXPECT_FALSE(start_run(leg_on(model), run, testing::test_tasks(), pause).finished);
   const auto checkpoint = nlohmann::json::parse(read_file(run / "checkpoint.json"));
   EXPECT_EQ(checkpoint.at("fingerprint"), fingerprint_of(model));
 
   body("leg.xml", replaced(shipped_, R"(axis="1 0 0" damping="0.5")", R"(axis="1 0 0" damping="0.6")"));
   try {
-    resume_run(run, RunOptions{1});
+    resume_run(run, testing::test_tasks(), RunOptions{1});
     ADD_FAILURE() << "resumed on an edited body";
   } catch (const Error& e) {
     const std::string message = e.what();
@@ -92,7 +94,7 @@ TEST_F(RunFingerprint, ResumingOnAnEditedBodyIsRefusedWithOneLine) {
   }
 
   body("leg.xml", shipped_);
-  EXPECT_TRUE(resume_run(run, RunOptions{1}).finished) << "the restored body resumes";
+  EXPECT_TRUE(resume_run(run, testing::test_tasks(), RunOptions{1}).finished) << "the restored body resumes";
 }
 
 TEST_F(RunFingerprint, CoversAModularWalkersFixedLegController) {
@@ -100,18 +102,18 @@ TEST_F(RunFingerprint, CoversAModularWalkersFixedLegController) {
   for (const char* seed : {"1", "2"}) {
     Config c = leg_on(kShippedLeg);
     c.set_from_string(std::string("run.seed=") + seed);
-    start_run(c, dir_ / seed, RunOptions{1});
+    start_run(c, dir_ / seed, testing::test_tasks(), RunOptions{1});
     legs.push_back(dir_ / seed / "best.json");
   }
   ASSERT_NE(read_file(legs[0]), read_file(legs[1]));
   const auto modular = [](const fs::path& leg) {
-    Config c = Config::defaults("walker");
+    Config c = evodyn::testing::defaults("walker");
     c.set("task.leg_controller", leg.string());
-    return make_task(c)->fingerprint();
+    return evodyn::testing::make_task(c)->fingerprint();
   };
   EXPECT_EQ(modular(legs[0]), modular(legs[0]));
   EXPECT_NE(modular(legs[0]), modular(legs[1]));
-  EXPECT_NE(modular(legs[0]), make_task(Config::defaults("walker"))->fingerprint());
+  EXPECT_NE(modular(legs[0]), evodyn::testing::make_task(evodyn::testing::defaults("walker"))->fingerprint());
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "evodyn/run_log.hpp"
+#include "evodyn/run/run_log.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <charconv>
 #include <sstream>
 
-#include "evodyn/checkpoint.hpp"
-#include "evodyn/number_format.hpp"
+#include "evodyn/run/checkpoint.hpp"
+#include "evodyn/base/number_format.hpp"
 
 namespace evodyn {
 namespace {

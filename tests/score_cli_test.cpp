@@ -2,10 +2,11 @@
 // off), the same whatever the thread count. Its bad requests are in robustness_cli_test.
 #include <gtest/gtest.h>
 
-#include "evodyn/atomic_file.hpp"
-#include "evodyn/genome_file.hpp"
-#include "evodyn/rescore.hpp"
-#include "evodyn/task.hpp"
+#include "support/experiments.hpp"
+#include "evodyn/io/atomic_file.hpp"
+#include "evodyn/io/genome_file.hpp"
+#include "evodyn/eval/rescore.hpp"
+#include "evodyn/eval/task.hpp"
 #include "support/cli_runner.hpp"
 
 namespace {
@@ -17,11 +18,11 @@ class ScoreCli : public evodyn::testing::CliTest {
  protected:
   // A random chemotaxis genome on short trials, so that a score takes milliseconds.
   fs::path write_genome() {
-    evodyn::GenomeRecord genome{Config::defaults("chemotaxis")};
+    evodyn::GenomeRecord genome{evodyn::testing::defaults("chemotaxis")};
     genome.config.set("task.duration", 4.0);
     genome.config.set("task.duration_jitter", 0.5);
-    const auto task = evodyn::make_task(genome.config);
-    const evodyn::Encoding encoding = evodyn::make_encoding(genome.config, *task);
+    const auto task = evodyn::testing::make_task(genome.config);
+    const evodyn::Encoding encoding = evodyn::make_encoding(genome.config, task->parameters());
     evodyn::Rng rng(12);
     genome.bits.resize(encoding.bit_count());
     for (auto& b : genome.bits) b = rng.bit();
@@ -42,7 +43,7 @@ class ScoreCli : public evodyn::testing::CliTest {
 };
 
 TEST(ScoringConfig, TurnsOffTrialLengthJitterAndKeepsEverythingElse) {
-  Config config = Config::defaults("chemotaxis");
+  Config config = evodyn::testing::defaults("chemotaxis");
   config.set("task.duration_jitter", 0.3);
   config.set("task.duration", 80.0);
   const Config scoring = config.for_scoring();
@@ -58,10 +59,10 @@ TEST_F(ScoreCli, ScoresAtTheFixedDurationUnlessAskedForTheEvolvedSettings) {
   const auto evolved = score({"--draws", "40", "--seed", "5", "--threads", "1", "--as-evolved"});
 
   // The same numbers as re-scoring in-process on the config as the paper measures it.
-  const evodyn::GenomeRecord genome = evodyn::read_genome_file(path);
+  const evodyn::GenomeRecord genome = evodyn::testing::read_genome(path);
   for (const bool as_evolved : {false, true}) {
     const Config config = as_evolved ? genome.config : genome.config.for_scoring();
-    const auto evaluator = evodyn::make_evaluator([config] { return evodyn::make_task(config); }, 1);
+    const auto evaluator = evodyn::make_evaluator([config] { return evodyn::testing::make_task(config); }, 1);
     const evodyn::Rescore r = evodyn::rescore(*evaluator, genome.parameters, 5, 40);
     const auto& cli = as_evolved ? evolved : exact;
     EXPECT_EQ(cli["mean"].get<double>(), r.mean) << as_evolved;

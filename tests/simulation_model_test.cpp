@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "evodyn/error.hpp"
-#include "evodyn/mujoco_model.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/sim/mujoco_model.hpp"
 
 namespace evodyn {
 namespace {

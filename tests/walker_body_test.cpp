@@ -8,10 +8,10 @@
 #include <fstream>
 #include <regex>
 
-#include "evodyn/error.hpp"
-#include "evodyn/rng.hpp"
-#include "evodyn/mujoco_model.hpp"
-#include "evodyn/tasks/walker_body.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/base/rng.hpp"
+#include "evodyn/sim/mujoco_model.hpp"
+#include "evodyn/tasks/walker/body.hpp"
 
 namespace evodyn {
 namespace {
@@ -32,7 +32,7 @@ struct TripodRun {
 
 TripodRun scripted_tripod(double dt, double duration) {
   ModelPtr model = load_model("insect.xml");
-  InsectBody body(model.get(), "insect.xml", dt);
+  InsectBody body(model.get(), InsectLayout::from_model(model.get(), "insect.xml"), dt);
   TripodRun run;
   const int legs = body.leg_count();
   std::vector<double> angles(legs);
@@ -79,7 +79,7 @@ TEST(WalkerBody, PinnedFootStaysPutWhileTheBodyMoves) {
 // Feet down on a triangle that leaves the centre of mass outside: pushing moves nothing.
 TEST(WalkerBody, UnsupportedBodyDoesNotMove) {
   ModelPtr model = load_model("insect.xml");
-  InsectBody body(model.get(), "insect.xml");
+  InsectBody body(model.get(), InsectLayout::from_model(model.get(), "insect.xml"));
   std::vector<double> back(body.leg_count(), -kPi / 6);  // every leg fully back: tripod far behind the centre
   body.reset(back);
   for (int i = 0; i < body.leg_count(); ++i) {
@@ -106,7 +106,7 @@ TEST(WalkerBody, UnsupportedBodyDoesNotMove) {
 
 TEST(WalkerBody, OneLegMovesTheBodyOnlyWhileItsFootIsDown) {
   ModelPtr model = load_model("leg.xml");
-  InsectBody body(model.get(), "leg.xml");
+  InsectBody body(model.get(), InsectLayout::from_model(model.get(), "leg.xml"));
   ASSERT_EQ(body.leg_count(), 1);
   std::vector<double> forward{kPi / 6};
   body.reset(forward);
@@ -133,7 +133,7 @@ TEST(WalkerBody, OneLegMovesTheBodyOnlyWhileItsFootIsDown) {
 // moves while unsupported, and stays within reach of its feet.
 TEST(WalkerBody, RandomFootFlippingStaysWellBehaved) {
   ModelPtr model = load_model("insect.xml");
-  InsectBody body(model.get(), "insect.xml");
+  InsectBody body(model.get(), InsectLayout::from_model(model.get(), "insect.xml"));
   std::vector<double> zero(body.leg_count(), 0.0);
   body.reset(zero);
   Rng rng(17);

@@ -8,22 +8,24 @@
 #include <fstream>
 #include <sstream>
 
-#include "evodyn/atomic_file.hpp"
-#include "evodyn/genome_file.hpp"
-#include "evodyn/task.hpp"
+#include "support/experiments.hpp"
+#include "evodyn/base/read_file.hpp"
+#include "evodyn/io/atomic_file.hpp"
+#include "evodyn/io/genome_file.hpp"
+#include "evodyn/eval/task.hpp"
 
 namespace evodyn {
 namespace {
 
 std::filesystem::path write_genome(const std::string& task_name, const std::filesystem::path& dir) {
-  Config config = Config::defaults(task_name);
+  Config config = evodyn::testing::defaults(task_name);
   config.set("task.duration", 20.0);
-  auto task = make_task(config);
+  auto task = evodyn::testing::make_task(config);
   Rng rng(5);
   std::vector<double> params;
   const KindRanges ranges;
   for (const auto& p : task->parameters()) params.push_back(rng.uniform(ranges.of(p.kind).lo, ranges.of(p.kind).hi));
-  const std::size_t bits = make_encoding(config, *task).bit_count();
+  const std::size_t bits = make_encoding(config, task->parameters()).bit_count();
   const auto path = dir / (task_name + ".json");
   write_file_atomically(path, genome_to_json(GenomeRecord{config, Bits(bits, 0), params}).dump());
   return path;

@@ -5,80 +5,76 @@
 #include <cmath>
 #include <filesystem>
 
-#include "evodyn/atomic_file.hpp"
+#include "support/experiments.hpp"
+#include "support/genome_files.hpp"
+#include "support/random_params.hpp"
+#include "support/scratch.hpp"
+#include "evodyn/tasks/walker/trace.hpp"
+#include "evodyn/base/read_file.hpp"
+#include "evodyn/io/atomic_file.hpp"
 #include "evodyn/body/insect_generator.hpp"
-#include "evodyn/genome_file.hpp"
-#include "evodyn/task.hpp"
-#include "evodyn/tasks/walker_task.hpp"
+#include "evodyn/io/genome_file.hpp"
+#include "evodyn/eval/task.hpp"
+#include "evodyn/tasks/walker/task.hpp"
 
 namespace evodyn {
 namespace {
 
-std::vector<double> random_params(const Task& task, std::uint64_t seed) {
-  Rng rng(seed);
-  const KindRanges ranges;
-  std::vector<double> params;
-  for (const auto& p : task.parameters()) params.push_back(rng.uniform(ranges.of(p.kind).lo, ranges.of(p.kind).hi));
-  return params;
-}
+using testing::random_params;
 
 Config short_config(const std::string& task, const std::string& sensors = "on") {
-  Config config = Config::defaults(task);
+  Config config = evodyn::testing::defaults(task);
   config.set("task.duration", 30.0);
   config.set("task.sensors", sensors);
   return config;
 }
 
 double evaluate(const Config& config, std::span<const double> params, std::uint64_t seed) {
-  auto task = make_task(config);
+  auto task = evodyn::testing::make_task(config);
   Rng rng(seed);
   return task->evaluate(params, rng);
 }
 
-std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("evodyn_walker_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir / name;
-}
-
-std::string generated_body(int legs_per_side) {
+std::string generated_body(int legs_per_side, const testing::ScratchFolder& scratch) {
   InsectVariation variation;
   variation.legs_per_side = legs_per_side;
-  const std::string path = scratch("insect_" + std::to_string(2 * legs_per_side) + ".xml").string();
+  const std::string path = (scratch / ("insect_" + std::to_string(2 * legs_per_side) + ".xml")).string();
   write_file_atomically(path, generate_insect(read_file(std::string(EVODYN_SOURCE_DIR) + "/mjcf/insect.xml"),
                                               "insect.xml", variation));
   return path;
 }
 
 TEST(WalkerTask, LegControllerHas40ParametersAnd160Bits) {
-  const Config config = Config::defaults("leg");
-  auto task = make_task(config);
+  const Config config = evodyn::testing::defaults("leg");
+  auto task = evodyn::testing::make_task(config);
   EXPECT_EQ(task->parameters().size(), 40u);
-  EXPECT_EQ(make_encoding(config, *task).bit_count(), 160u);
+  EXPECT_EQ(make_encoding(config, task->parameters()).bit_count(), 160u);
 }
 
 TEST(WalkerTask, HexapodHas50ParametersAnd200Bits) {
-  const Config config = Config::defaults("walker");
-  auto task = make_task(config);
+  const Config config = evodyn::testing::defaults("walker");
+  auto task = evodyn::testing::make_task(config);
   EXPECT_EQ(task->parameters().size(), 50u);
-  EXPECT_EQ(make_encoding(config, *task).bit_count(), 200u);
+  EXPECT_EQ(make_encoding(config, task->parameters()).bit_count(), 200u);
 }
 
 // Four and eight legs: the same 50 parameters, found and coupled from the names alone.
 TEST(WalkerTask, OtherLegCountsKeepTheArchitectureAndEvaluate) {
+  const testing::ScratchFolder scratch;
   for (int per_side : {2, 4}) {
     Config config = short_config("walker");
-    config.set("task.model", generated_body(per_side));
-    WalkerTask task(config, true);
-    EXPECT_EQ(task.parameters().size(), 50u);
+    config.set("task.model", generated_body(per_side, scratch));
+    const WalkerModel model(config, true);
+    WalkerEpisode task(model);
+    EXPECT_EQ(model.parameters().size(), 50u);
     EXPECT_EQ(task.body().leg_count(), 2 * per_side);
-    EXPECT_EQ(task.body().layout().crossbody.size(), static_cast<std::size_t>(per_side));
-    EXPECT_EQ(task.body().layout().intersegmental.size(), static_cast<std::size_t>(2 * (per_side - 1)));
-    const auto params = random_params(task, 5);
+    EXPECT_EQ(model.layout().crossbody.size(), static_cast<std::size_t>(per_side));
+    EXPECT_EQ(model.layout().intersegmental.size(), static_cast<std::size_t>(2 * (per_side - 1)));
+    const auto params = random_params(model.parameters(), 5);
     Rng rng(9);
     const double error = task.evaluate(params, rng);
     EXPECT_TRUE(std::isfinite(error));
-    EXPECT_LE(error, task.worst_fitness());
+    EXPECT_LE(error, model.worst_error());
     Rng again(9);
     EXPECT_EQ(task.evaluate(params, again), error);
   }
@@ -86,12 +82,12 @@ TEST(WalkerTask, OtherLegCountsKeepTheArchitectureAndEvaluate) {
 
 TEST(WalkerTask, EvaluationIsDeterministicForASeed) {
   const Config config = short_config("walker");
-  auto task = make_task(config);
-  const auto params = random_params(*task, 11);
+  auto task = evodyn::testing::make_task(config);
+  const auto params = random_params(task->parameters(), 11);
   const double first = evaluate(config, params, 42);
   EXPECT_EQ(evaluate(config, params, 42), first) << "a fresh task instance must give the same error";
   Rng rng(42);
-  task->evaluate(random_params(*task, 12), rng);  // a different genome before must leave no trace
+  task->evaluate(random_params(task->parameters(), 12), rng);  // a different genome before must leave no trace
   Rng same(42);
   EXPECT_EQ(task->evaluate(params, same), first);
   EXPECT_NE(evaluate(config, params, 43), first) << "the seed draws the start";
@@ -100,14 +96,15 @@ TEST(WalkerTask, EvaluationIsDeterministicForASeed) {
 // Error = (max_speed * duration - distance)^2 for one trial.
 TEST(WalkerTask, ErrorIsSquaredShortfallFromTopSpeed) {
   const Config config = short_config("walker");
-  WalkerTask task(config, true);
-  const auto params = random_params(task, 3);
+  const WalkerModel model(config, true);
+  WalkerEpisode task(model);
+  const auto params = random_params(model.parameters(), 3);
   Rng rng(8);
   const double error = task.evaluate(params, rng);
   Rng replay(8);
   task.configure(params);
-  const double distance = task.run(task.draw_start(replay), true, 30.0);
-  const double shortfall = task.max_speed() * 30.0 - distance;
+  const double distance = task.run(model.draw_start(replay), true, 30.0);
+  const double shortfall = model.max_speed() * 30.0 - distance;
   EXPECT_DOUBLE_EQ(error, shortfall * shortfall);
 }
 
@@ -118,8 +115,8 @@ std::vector<double> without_sensor_weights(std::vector<double> params) {
 
 TEST(WalkerTask, SensorConditionsOffAndMixed) {
   for (const char* kind : {"leg", "walker"}) {
-    auto task = make_task(short_config(kind));
-    const auto params = random_params(*task, 21);
+    auto task = evodyn::testing::make_task(short_config(kind));
+    const auto params = random_params(task->parameters(), 21);
     const double on = evaluate(short_config(kind, "on"), params, 4);
     const double off = evaluate(short_config(kind, "off"), params, 4);
     // Sensors off is the same as a controller whose sensor weights are zero.
@@ -131,11 +128,12 @@ TEST(WalkerTask, SensorConditionsOffAndMixed) {
 
 TEST(WalkerTask, LesionRemovesTheSensor) {
   const Config config = short_config("walker");
-  auto task = make_task(config);
-  const auto params = random_params(*task, 31);
+  auto task = evodyn::testing::make_task(config);
+  const auto params = random_params(task->parameters(), 31);
   Rng a(6), b(6);
-  const WalkRecording lesioned = record_walk(config, params, a, true, 0.0);
-  const WalkRecording zeroed = record_walk(config, without_sensor_weights(params), b, false, 0.0);
+  const WalkerModel model(config, true);
+  const WalkTrace lesioned = trace_walk(model, params, a, true, 0.0);
+  const WalkTrace zeroed = trace_walk(model, without_sensor_weights(params), b, false, 0.0);
   EXPECT_FALSE(lesioned.sensors);
   EXPECT_EQ(lesioned.gait.body_x, zeroed.gait.body_x);
   EXPECT_EQ(lesioned.gait.time.size(), 301u);
@@ -146,27 +144,26 @@ TEST(WalkerTask, LesionRemovesTheSensor) {
 // Modular: a fixed leg controller on every leg, evolving only the couplings, is the
 // full architecture with those leg parameters.
 TEST(WalkerTask, ModularEvolvesOnlyTheCouplings) {
-  auto leg_task = make_task(Config::defaults("leg"));
-  GenomeRecord leg{Config::defaults("leg"), Bits(160, 0), random_params(*leg_task, 41)};
-  const std::string path = scratch("leg_best.json").string();
-  write_file_atomically(path, genome_to_json(leg).dump());
+  const testing::ScratchFolder scratch;
+  const std::vector<double> leg = random_params(leg_controller_parameters(), 41);
+  const std::string path = testing::write_genome_file(scratch / "leg_best.json", testing::defaults("leg"), leg, Bits(160, 0));
 
   Config modular = short_config("walker");
   modular.set("task.leg_controller", path);
-  auto task = make_task(modular);
+  auto task = evodyn::testing::make_task(modular);
   ASSERT_EQ(task->parameters().size(), 10u);
-  EXPECT_EQ(make_encoding(modular, *task).bit_count(), 40u);
-  const auto coupling = random_params(*task, 42);
-  std::vector<double> full = leg.parameters;
+  EXPECT_EQ(make_encoding(modular, task->parameters()).bit_count(), 40u);
+  const auto coupling = random_params(task->parameters(), 42);
+  std::vector<double> full = leg;
   full.insert(full.end(), coupling.begin(), coupling.end());
   EXPECT_EQ(evaluate(modular, coupling, 7), evaluate(short_config("walker"), full, 7));
 
   Config wrong = short_config("walker");
-  const std::string walker_path = scratch("walker_best.json").string();
-  write_file_atomically(walker_path, genome_to_json(GenomeRecord{Config::defaults("walker"), Bits(200, 0), full}).dump());
+  const std::string walker_path =
+      testing::write_genome_file(scratch / "walker_best.json", testing::defaults("walker"), full, Bits(200, 0));
   wrong.set("task.leg_controller", walker_path);
   try {
-    make_task(wrong);
+    evodyn::testing::make_task(wrong);
     FAIL() << "a walker genome was accepted as a leg controller";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("task.leg_controller"), std::string::npos) << e.what();
@@ -180,10 +177,10 @@ struct CountingObserver : StepObserver {
 
 TEST(WalkerTask, PlayShowsEveryStep) {
   const Config config = short_config("leg");
-  auto task = make_task(config);
+  auto task = evodyn::testing::make_task(config);
   CountingObserver observer;
   Rng rng(1);
-  task->play(random_params(*task, 2), rng, 0, observer);
+  task->play(random_params(task->parameters(), 2), rng, 0, observer);
   EXPECT_EQ(observer.steps, 301);
 }
 

@@ -7,8 +7,7 @@
 #include <numbers>
 
 #include "command.hpp"
-#include "evodyn/genome_file.hpp"
-#include "evodyn/tasks/chemotaxis_analysis.hpp"
+#include "evodyn/analysis/chemotaxis_behavior.hpp"
 
 namespace evodyn::cli {
 namespace {
@@ -56,37 +55,39 @@ nlohmann::json summarize(const std::vector<TrialBehavior>& trials, const Behavio
           {"klinotaxis_to_tropotaxis", switches}};
 }
 
-CommandRegistrar registrar{"analyze behavior", "Chemotaxis: success, remains at 2T, near-patch class, klinotaxis vs tropotaxis", [](CLI::App& app) {
+}  // namespace
+
+Command analyze_behavior_command() {
+  return {"analyze behavior", "Chemotaxis: success, remains at 2T, near-patch class, klinotaxis vs tropotaxis", [](CLI::App& app) {
   struct Options {
-    std::string genome;
+    GenomeOptions genome;
     int starts = 0;
     std::uint64_t seed = 1;
     std::vector<std::vector<double>> explicit_starts;
-    std::vector<std::string> assignments;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
-  app.add_option("--genome", o->genome, "Genome file (best.json or a saved structure)")->required();
+  o->genome.add_to(app, "Play in another MJCF world (sets task.model)");
   app.add_option("--starts", o->starts, "Use N random starts instead of the task's own");
   app.add_option("--seed", o->seed, "Seed of random starts and neuron states");
   app.add_option("--start", o->explicit_starts, "An explicit start X,Y,HEADING (px, px, degrees; repeatable)")
       ->delimiter(',')
       ->expected(3);
-  app.add_option("--set", o->assignments, "Override a config key of the genome's experiment: KEY=VALUE");
   app.add_flag("--json", o->json, "Print JSON");
   return CommandRun([o] {
-    GenomeRecord genome = read_genome_file(o->genome);
-    if (genome.config.task_name() != "chemotaxis") throw Error(o->genome + ": not a chemotaxis genome");
-    for (const auto& a : o->assignments) genome.config.set_from_string(a);
-    ChemotaxisTask task(genome.config);
-    task.agent().set_parameters(genome.parameters);
+    GenomeRecord genome = o->genome.read();
+    if (genome.config.task_name() != "chemotaxis") throw Error(o->genome.path + ": not a chemotaxis genome");
+    o->genome.apply_overrides(genome.config);
+    const ChemotaxisModel model(genome.config);
+    ChemotaxisEpisode episode(model);
+    episode.agent().set_parameters(genome.parameters);
     BehaviorCriteria criteria;
     criteria.success_radius = genome.config.get_double("task.success_radius");
-    const auto starts = playback_starts(task, o->explicit_starts, o->starts, o->seed);
+    const auto starts = play_starts(model, o->explicit_starts, o->starts, o->seed);
     std::vector<TrialBehavior> trials;
     for (std::size_t k = 0; k < starts.size(); ++k) {
-      Rng rng = playback_rng(o->seed, k);
-      trials.push_back(analyze_chemotaxis_trial(task, starts[k], rng, criteria));
+      Rng rng = play_rng(o->seed, k);
+      trials.push_back(analyze_chemotaxis_trial(episode, starts[k], rng, criteria));
     }
     const nlohmann::json report = summarize(trials, criteria);
     if (o->json) {
@@ -109,6 +110,6 @@ CommandRegistrar registrar{"analyze behavior", "Chemotaxis: success, remains at 
     return 0;
   });
 }};
+}
 
-}  // namespace
 }  // namespace evodyn::cli

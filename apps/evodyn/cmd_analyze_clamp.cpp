@@ -7,8 +7,7 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "evodyn/genome_file.hpp"
-#include "evodyn/tasks/chemotaxis_analysis.hpp"
+#include "evodyn/analysis/chemotaxis_behavior.hpp"
 
 namespace evodyn::cli {
 namespace {
@@ -17,16 +16,19 @@ nlohmann::json level_json(const MotorLevel& m) {
   return {{"mean", m.mean}, {"min", m.min}, {"max", m.max}, {"active_fraction", m.active_fraction}};
 }
 
-CommandRegistrar registrar{"analyze clamp", "Chemotaxis: motor dynamics with the sensory inputs clamped (settle or oscillate)", [](CLI::App& app) {
+}  // namespace
+
+Command analyze_clamp_command() {
+  return {"analyze clamp", "Chemotaxis: motor dynamics with the sensory inputs clamped (settle or oscillate)", [](CLI::App& app) {
   struct Options {
-    std::string genome;
+    GenomeOptions genome;
     double left = 1e-3, right = 1e-3;
     bool sweep = false, json = false;
     std::uint64_t seed = 1;
     ClampOptions clamp;
   };
   auto o = std::make_shared<Options>();
-  app.add_option("--genome", o->genome, "Genome file (best.json or a saved structure)")->required();
+  o->genome.add_to(app, "Read the sensors through another MJCF world (sets task.model)");
   auto* left = app.add_option("--left", o->left, "Intensity at the left sensor (or the single sensor), in (0, 1]");
   auto* right = app.add_option("--right", o->right, "Intensity at the right sensor, in (0, 1]");
   auto* sweep = app.add_flag("--sweep", o->sweep, "A grid of intensities 1e-5 .. 1, one decade apart, on each sensor");
@@ -36,17 +38,18 @@ CommandRegistrar registrar{"analyze clamp", "Chemotaxis: motor dynamics with the
   app.add_option("--window", o->clamp.window, "Time units judged");
   app.add_flag("--json", o->json, "Print JSON");
   return CommandRun([o] {
-    const GenomeRecord genome = read_genome_file(o->genome);
-    if (genome.config.task_name() != "chemotaxis") throw Error(o->genome + ": not a chemotaxis genome");
-    ChemotaxisTask task(genome.config);
-    ChemotaxisAgent& agent = task.agent();
+    GenomeRecord genome = o->genome.read();
+    if (genome.config.task_name() != "chemotaxis") throw Error(o->genome.path + ": not a chemotaxis genome");
+    o->genome.apply_overrides(genome.config);
+    const ChemotaxisModel model(genome.config);
+    ChemotaxisAgent agent(model);
     agent.set_parameters(genome.parameters);
-    const ChemotaxisLayout& layout = agent.layout();
+    const ChemotaxisLayout& layout = model.layout();
     const std::size_t sensors = layout.sensor_neurons.size();
 
     std::vector<std::vector<double>> cases;
     if (o->sweep) {
-      const double decades = agent.field().decades;
+      const double decades = model.field().decades;
       std::vector<double> grid;
       for (double e = -std::floor(decades); e <= 0; e += 1) grid.push_back(std::pow(10.0, e));
       for (double l : grid) {
@@ -59,7 +62,7 @@ CommandRegistrar registrar{"analyze clamp", "Chemotaxis: motor dynamics with the
     }
     Rng rng(o->seed);
     std::vector<double> states(layout.neurons);
-    task.draw_states(rng, states);
+    model.draw_states(rng, states);
     nlohmann::json rows = nlohmann::json::array();
     if (!o->json)
       std::cout << (sensors == 1 ? "intensity" : "left      right   ")
@@ -68,7 +71,7 @@ CommandRegistrar registrar{"analyze clamp", "Chemotaxis: motor dynamics with the
       std::vector<double> inputs;
       for (double i : intensities) {
         if (!(i > 0 && i <= 1)) throw Error("analyze clamp: intensities must be in (0, 1]");
-        inputs.push_back(agent.sensor_model().input(i));
+        inputs.push_back(model.sensor_model().input(i));
       }
       const ClampResult r = clamp_network(agent.network(), layout.sensor_neurons, inputs, layout.motor_left,
                                           layout.motor_right, states, agent.dt(), o->clamp);
@@ -88,6 +91,6 @@ CommandRegistrar registrar{"analyze clamp", "Chemotaxis: motor dynamics with the
     return 0;
   });
 }};
+}
 
-}  // namespace
 }  // namespace evodyn::cli

@@ -8,8 +8,7 @@
 #include "command.hpp"
 #include "evodyn/analysis/gait.hpp"
 #include "evodyn/analysis/gait_tally.hpp"
-#include "evodyn/genome_file.hpp"
-#include "evodyn/tasks/walker_task.hpp"
+#include "evodyn/tasks/walker/trace.hpp"
 
 namespace evodyn::cli {
 namespace {
@@ -56,10 +55,13 @@ void print_tally(const GaitTally& t) {
   std::cout << "\n";
 }
 
-CommandRegistrar registrar{"analyze gait", "Walk a walker genome and report speed, stepping, phases and the tripod verdict", [](CLI::App& app) {
+}  // namespace
+
+Command analyze_gait_command() {
+  return {"analyze gait", "Walk a walker genome and report speed, stepping, phases and the tripod verdict", [](CLI::App& app) {
   struct Options {
-    std::string genome, model, diagram;
-    std::vector<std::string> assignments;
+    GenomeOptions genome;
+    std::string diagram;
     double duration = 0.0;
     std::optional<double> transient;
     double tolerance = 0.1;
@@ -68,8 +70,7 @@ CommandRegistrar registrar{"analyze gait", "Walk a walker genome and report spee
     bool lesion = false, json = false;
   };
   auto o = std::make_shared<Options>();
-  app.add_option("--genome", o->genome, "Genome file of a walker or leg run (best.json or a saved structure)")->required();
-  app.add_option("--model", o->model, "Walk another body: an MJCF file (e.g. from `evodyn body`)");
+  o->genome.add_to(app, "Walk another body: an MJCF file (e.g. from `evodyn body`)");
   app.add_option("--duration", o->duration, "Time units to walk (default: the genome's task.duration)");
   app.add_option("--transient", o->transient, "Time units skipped before the gait is measured (default: a quarter of the walk)");
   app.add_option("--tolerance", o->tolerance, "Tripod tolerance, in cycles");
@@ -78,35 +79,34 @@ CommandRegistrar registrar{"analyze gait", "Walk a walker genome and report spee
       ->check(CLI::Range(1, 100000));
   app.add_flag("--lesion", o->lesion, "Remove the leg-angle sensors");
   app.add_option("--diagram", o->diagram, "Also draw the gait diagram (Fig. 13) into this PNG");
-  app.add_option("--set", o->assignments, "Override a config key of the genome's experiment: KEY=VALUE");
   app.add_flag("--json", o->json, "Print as JSON");
   return CommandRun([o] {
-    GenomeRecord genome = read_genome_file(o->genome);
+    GenomeRecord genome = o->genome.read();
     const std::string& task = genome.config.task_name();
     if (task != "walker" && task != "leg")
-      throw Error(o->genome + ": a '" + task + "' genome; gait analysis needs a walker or leg genome");
-    for (const auto& a : o->assignments) genome.config.set_from_string(a);
-    if (!o->model.empty()) genome.config.set("task.model", o->model);
+      throw Error(o->genome.path + ": a '" + task + "' genome; gait analysis needs a walker or leg genome");
+    o->genome.apply_overrides(genome.config);
+    const auto model = load_walker_model(genome.config);
     const double duration = o->duration > 0.0 ? o->duration : genome.config.get_double("task.duration");
 
     // Walk k draws from the stream of `evodyn replay --seed S`'s walk k, so both show the same walks.
     const GaitOptions options{.transient = o->transient.value_or(0.25 * duration), .tripod_tolerance = o->tolerance};
     std::vector<GaitSummary> summaries;
-    std::optional<WalkRecording> first;
+    std::optional<WalkTrace> first;
     for (int k = 0; k < o->walks; ++k) {
       Rng rng(stream_seed(o->seed, 0, static_cast<std::uint64_t>(k)));
-      WalkRecording walk = record_walk(genome.config, genome.parameters, rng, o->lesion, duration);
+      WalkTrace walk = trace_walk(*model, genome.parameters, rng, o->lesion, duration);
       summaries.push_back(analyze_gait(walk.gait, options));
       if (k == 0) first = std::move(walk);
     }
-    const WalkRecording& walk = *first;
+    const WalkTrace& walk = *first;
     const GaitSummary& summary = summaries.front();
     if (!o->diagram.empty())
       save_gait_diagram(walk.gait, o->diagram, std::string(walk.sensors ? "with" : "without") + " sensors");
 
     if (o->json) {
       nlohmann::json j = gait_to_json(summary);
-      j["genome"] = o->genome;
+      j["genome"] = o->genome.path;
       j["model"] = genome.config.get_string("task.model");
       j["seed"] = o->seed;
       j["duration"] = duration;
@@ -116,7 +116,7 @@ CommandRegistrar registrar{"analyze gait", "Walk a walker genome and report spee
       if (o->walks > 1) j["walks"] = tally_to_json(tally_gaits(summaries));
       std::cout << j.dump(2) << "\n";
     } else {
-      std::cout << "genome          " << o->genome << "\nsensors         " << (walk.sensors ? "on" : "off")
+      std::cout << "genome          " << o->genome.path << "\nsensors         " << (walk.sensors ? "on" : "off")
                 << "\ndistance        " << fixed(walk.distance, 3) << " in " << duration << " time units\n";
       print_table(summary);
       if (o->walks > 1) print_tally(tally_gaits(summaries));
@@ -124,6 +124,6 @@ CommandRegistrar registrar{"analyze gait", "Walk a walker genome and report spee
     return 0;
   });
 }};
+}
 
-}  // namespace
 }  // namespace evodyn::cli

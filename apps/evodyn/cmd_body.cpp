@@ -3,15 +3,15 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "evodyn/atomic_file.hpp"
+#include "evodyn/base/read_file.hpp"
+#include "evodyn/io/atomic_file.hpp"
 #include "evodyn/body/insect_generator.hpp"
-#include "evodyn/mujoco_model.hpp"
-#include "evodyn/tasks/walker_body.hpp"
+#include "evodyn/sim/mujoco_model.hpp"
+#include "evodyn/tasks/walker/body.hpp"
 
 namespace evodyn::cli {
-namespace {
-
-CommandRegistrar registrar{"body", "Write a varied insect MJCF: legs per side, leg length, hips, masses, hip range, velocity decay", [](CLI::App& app) {
+Command body_command() {
+  return {"body", "Write a varied insect MJCF: legs per side, leg length, hips, masses, hip range, velocity decay", [](CLI::App& app) {
   struct Options {
     std::string from = "insect.xml", out;
     InsectVariation variation;
@@ -42,6 +42,6 @@ CommandRegistrar registrar{"body", "Write a varied insect MJCF: legs per side, l
     return 0;
   });
 }};
+}
 
-}  // namespace
 }  // namespace evodyn::cli

@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "evodyn/run.hpp"
+#include "evodyn/run/evolution_run.hpp"
 
 namespace evodyn::cli {
 namespace {
@@ -58,7 +58,10 @@ void print_summary(const RunSummary& s) {
   std::cout << "; results in " << s.dir.string() << "\n";
 }
 
-CommandRegistrar registrar{"evolve", "Evolve controllers for an experiment into a run folder, or resume one", [](CLI::App& app) {
+}  // namespace
+
+Command evolve_command() {
+  return {"evolve", "Evolve controllers for an experiment into a run folder, or resume one", [](CLI::App& app) {
   struct Options {
     ExperimentOptions experiment;
     std::string model, out, resume;
@@ -86,7 +89,7 @@ CommandRegistrar registrar{"evolve", "Evolve controllers for an experiment into 
       if (!o->experiment.config_path.empty() || !o->experiment.assignments.empty() || o->experiment.seed ||
           !o->model.empty() || !o->out.empty())
         throw Error("--resume continues a run as it was configured: only --threads, --pause-after and --quiet may go with it");
-      const RunSummary summary = resume_run(o->resume, options);
+      const RunSummary summary = resume_run(o->resume, tasks(), options);
       finish_line();
       print_summary(summary);
       return 0;
@@ -102,12 +105,12 @@ CommandRegistrar registrar{"evolve", "Evolve controllers for an experiment into 
     if (out.empty())
       out = std::filesystem::path("runs") / (std::filesystem::path(o->experiment.config_path).stem().string() +
                                              "-seed" + std::to_string(config.get_int("run.seed")));
-    const RunSummary summary = start_run(config, out, options);
+    const RunSummary summary = start_run(config, out, tasks(), options);
     finish_line();
     print_summary(summary);
     return 0;
   });
 }};
+}
 
-}  // namespace
 }  // namespace evodyn::cli

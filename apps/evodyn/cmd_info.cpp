@@ -3,19 +3,19 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "evodyn/task.hpp"
+#include "evodyn/experiment/experiment.hpp"
 
 namespace evodyn::cli {
 namespace {
 
 nlohmann::json describe(const Config& config) {
-  const auto task = make_task(config);
-  const Encoding encoding = make_encoding(config, *task);
+  const auto model = load_task_model(config, tasks());
+  const Encoding encoding = make_encoding(config, model->parameters());
   nlohmann::json j;
   j["task"] = config.task_name();
   j["parameters"] = encoding.param_count();
   j["bits"] = encoding.bit_count();
-  j["fingerprint"] = task->fingerprint();
+  j["fingerprint"] = model->fingerprint();
   const nlohmann::json all = config.to_json();
   // "task" holds the task's name; the task's own keys go under "task_settings".
   for (const auto& [key, value] : all.items()) {
@@ -38,19 +38,22 @@ void print_keys(const Schema& schema) {
   }
 }
 
-CommandRegistrar registrar{"info", "Describe an experiment, the config keys, or the tasks", [](CLI::App& app) {
+}  // namespace
+
+Command info_command() {
+  return {"info", "Describe an experiment, the config keys, or the tasks", [](CLI::App& app) {
   struct Options {
     ExperimentOptions experiment;
-    bool json = false, keys = false, tasks = false;
+    bool json = false, keys = false, list_tasks = false;
   };
   auto options = std::make_shared<Options>();
   options->experiment.add_to(app, false);
   app.add_flag("--json", options->json, "Print as JSON");
   app.add_flag("--keys", options->keys, "List every config key with its default (of --config's task if given)");
-  app.add_flag("--tasks", options->tasks, "List the task kinds");
+  app.add_flag("--tasks", options->list_tasks, "List the task kinds");
   return CommandRun([options] {
-    if (options->tasks) {
-      for (const auto& kind : task_kinds()) std::cout << kind.name << "  " << kind.summary << "\n";
+    if (options->list_tasks) {
+      for (const auto& kind : tasks()) std::cout << kind.name << "  " << kind.summary << "\n";
       return 0;
     }
     if (options->keys && options->experiment.config_path.empty()) {
@@ -78,6 +81,6 @@ CommandRegistrar registrar{"info", "Describe an experiment, the config keys, or 
     return 0;
   });
 }};
+}
 
-}  // namespace
 }  // namespace evodyn::cli

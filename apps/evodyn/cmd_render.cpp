@@ -2,17 +2,16 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "evodyn/error.hpp"
-#include "evodyn/genome_file.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/experiment/experiment.hpp"
 #include "evodyn/render/render_episode.hpp"
 
 namespace evodyn::cli {
-namespace {
-
-CommandRegistrar registrar{"render", "Film a saved genome off-screen: PNG frames, an MP4 (with ffmpeg) and a filmstrip", [](CLI::App& app) {
+Command render_command() {
+  return {"render", "Film a saved genome off-screen: PNG frames, an MP4 (with ffmpeg) and a filmstrip", [](CLI::App& app) {
   struct Options {
-    std::string genome, model, out;
-    std::vector<std::string> assignments;
+    GenomeOptions genome;
+    std::string out;
     int trial = 0;
     std::uint64_t seed = 1;
     bool lesion = false, no_video = false, no_label = false, no_trail = false, no_grid = false;
@@ -21,10 +20,8 @@ CommandRegistrar registrar{"render", "Film a saved genome off-screen: PNG frames
     FilmSettings film;
   };
   auto o = std::make_shared<Options>();
-  app.add_option("--genome", o->genome, "Genome file (best.json or a saved structure)")->required();
-  app.add_option("--model", o->model, "Swap the body: another MJCF file (sets task.model)");
+  o->genome.add_to(app);
   app.add_option("--out", o->out, "Output folder: frames/, video.mp4, filmstrip.png")->required();
-  app.add_option("--set", o->assignments, "Override a config key of the genome's experiment: KEY=VALUE");
   app.add_option("--trial", o->trial, "Which of the task's trials (starts) to play")->capture_default_str();
   app.add_option("--seed", o->seed, "Seed of the trial's random draws (neuron states, start)")->capture_default_str();
   app.add_flag("--lesion", o->lesion, "Remove the sensory input (sets task.sensors=off)");
@@ -58,9 +55,7 @@ CommandRegistrar registrar{"render", "Film a saved genome off-screen: PNG frames
                  "beside a running `evodyn evolve`")
       ->capture_default_str();
   return CommandRun([o] {
-    GenomeRecord genome = read_genome_file(o->genome);
-    for (const auto& a : o->assignments) genome.config.set_from_string(a);
-    if (!o->model.empty()) genome.config.set("task.model", o->model);
+    GenomeRecord genome = o->genome.load();
     if (o->lesion) {
       if (!genome.config.schema().find("task.sensors"))
         throw Error("--lesion: task '" + genome.config.task_name() + "' has no task.sensors key to switch off");
@@ -70,9 +65,9 @@ CommandRegistrar registrar{"render", "Film a saved genome off-screen: PNG frames
     o->film.time_label = !o->no_label;
     o->film.trail = !o->no_trail;
     o->render.floor_grid = !o->no_grid;
-    const auto task = make_task(genome.config);
+    const auto model = load_task_model(genome.config, tasks());
     const FilmSummary s =
-        render_episode(*task, genome.parameters, o->seed, o->trial, o->render, o->camera, o->film, o->out);
+        render_episode(*model, genome.parameters, o->seed, o->trial, o->render, o->camera, o->film, o->out);
     std::cout << "filmed " << s.frames << " frames (" << s.filmed_time << " time units of trial " << o->trial
               << ") at " << o->render.width << "x" << o->render.height << "\n";
     if (s.png_frames > 0) std::cout << "  " << s.png_frames << " PNG frames in " << (o->out + "/frames") << "\n";
@@ -84,6 +79,6 @@ CommandRegistrar registrar{"render", "Film a saved genome off-screen: PNG frames
     return 0;
   });
 }};
+}
 
-}  // namespace
 }  // namespace evodyn::cli

@@ -3,9 +3,9 @@
 #include <sstream>
 
 #include "command.hpp"
-#include "evodyn/atomic_file.hpp"
-#include "evodyn/error.hpp"
-#include "evodyn/replay.hpp"
+#include "evodyn/io/atomic_file.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/replay/replay.hpp"
 
 namespace evodyn::cli {
 namespace {
@@ -25,34 +25,35 @@ std::vector<double> parse_numbers(const std::string& text) {
   return values;
 }
 
-CommandRegistrar registrar{"replay", "Play a saved genome back: traces (CSV), summary.json and figures", [](CLI::App& app) {
+}  // namespace
+
+Command replay_command() {
+  return {"replay", "Play a saved genome back: traces (CSV), summary.json and figures", [](CLI::App& app) {
   struct Options {
-    std::string genome, model, out;
-    std::vector<std::string> starts, assignments;
+    GenomeOptions genome;
+    std::string out;
+    std::vector<std::string> starts;
     ReplayOptions replay;
   };
   auto o = std::make_shared<Options>();
-  app.add_option("--genome", o->genome, "Genome file (best.json or a saved structure)")->required();
-  app.add_option("--model", o->model, "Swap the body: another MJCF file");
+  o->genome.add_to(app);
   app.add_option("--out", o->out, "Output folder")->required();
   app.add_option("--starts", o->replay.random_starts, "Use N random starts instead of the task's own");
   app.add_option("--seed", o->replay.seed, "Seed of random starts and neuron states");
   app.add_option("--start", o->starts, "An explicit start, e.g. X,Y,HEADING for chemotaxis (repeatable)");
   app.add_option("--duration", o->replay.duration, "Run length in time units (default: the task's)");
   app.add_flag("--lesion", o->replay.lesion_sensors, "Remove the sensory input");
-  app.add_option("--set", o->assignments, "Override a config key of the genome's experiment: KEY=VALUE");
   return CommandRun([o] {
-    GenomeRecord genome = read_genome_file(o->genome);
-    for (const auto& a : o->assignments) genome.config.set_from_string(a);
-    if (!o->model.empty()) genome.config.set("task.model", o->model);
+    const GenomeRecord genome = o->genome.load();
     for (const auto& s : o->starts) o->replay.starts.push_back(parse_numbers(s));
     o->replay.out = o->out;
     create_output_folder(o->replay.out);
-    find_replay(genome.config.task_name())(genome, o->replay);
+    o->replay.warn = [](const std::string& message) { std::cerr << "evodyn: warning: " << message << "\n"; };
+    replay_genome(genome, o->replay);
     std::cout << "replay written to " << o->out << "\n";
     return 0;
   });
 }};
+}
 
-}  // namespace
 }  // namespace evodyn::cli

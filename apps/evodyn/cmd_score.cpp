@@ -5,53 +5,47 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "evodyn/genome_file.hpp"
-#include "evodyn/rescore.hpp"
-#include "evodyn/task.hpp"
+#include "evodyn/eval/rescore.hpp"
+#include "evodyn/experiment/experiment.hpp"
 
 namespace evodyn::cli {
-namespace {
-
-CommandRegistrar registrar{"score", "Score a genome over many fresh noisy draws: mean and spread of its error", [](CLI::App& app) {
+Command score_command() {
+  return {"score", "Score a genome over many fresh noisy draws: mean and spread of its error", [](CLI::App& app) {
   struct Options {
-    std::string genome, model;
-    std::vector<std::string> assignments;
+    GenomeOptions genome;
     std::int64_t draws = 100;
     std::uint64_t seed = 1;
     int threads = 0;
     bool as_evolved = false, json = false;
   };
   auto o = std::make_shared<Options>();
-  app.add_option("--genome", o->genome, "Genome file (best.json, or one record of structures.json saved alone)")->required();
+  o->genome.add_to(app, "Score on another MJCF world or body (sets task.model)");
   app.add_option("--draws", o->draws, "Fresh draws to average over")->check(CLI::Range(1, 100000000));
   app.add_option("--seed", o->seed, "Seed of the draws (draw k uses stream k of this seed)");
   app.add_option("--threads", o->threads, "Worker threads (0: one per core); the result does not depend on it");
-  app.add_option("--model", o->model, "Score on another MJCF world or body");
-  app.add_option("--set", o->assignments, "Override a config key of the genome's experiment: KEY=VALUE");
   app.add_flag("--as-evolved", o->as_evolved,
                "Keep evolution-only settings (e.g. task.duration_jitter) as the run had them");
   app.add_flag("--json", o->json, "Print as JSON");
   return CommandRun([o] {
-    GenomeRecord genome = read_genome_file(o->genome);
+    const GenomeRecord genome = o->genome.read();
     Config config = o->as_evolved ? genome.config : genome.config.for_scoring();
-    for (const auto& a : o->assignments) config.set_from_string(a);
-    if (!o->model.empty()) config.set("task.model", o->model);
-    const auto evaluator = make_evaluator([config] { return make_task(config); }, o->threads);
+    o->genome.apply_overrides(config);
+    const auto evaluator = make_evaluator(load_task_model(config, tasks()), o->threads);
     const Rescore r = rescore(*evaluator, genome.parameters, o->seed, o->draws);
     if (o->json) {
-      nlohmann::json j = {{"genome", o->genome}, {"task", config.task_name()}, {"as_evolved", o->as_evolved},
+      nlohmann::json j = {{"genome", o->genome.path}, {"task", config.task_name()}, {"as_evolved", o->as_evolved},
                           {"draws", o->draws}, {"seed", o->seed}, {"mean", r.mean}, {"std", r.std},
                           {"diverged", r.diverged}, {"single_draw", genome.fitness}};
       if (config.schema().find("task.model")) j["model"] = config.get_string("task.model");
       std::cout << j.dump(2) << "\n";
     } else {
       std::printf("%s: error %.6g +- %.6g over %lld draws%s (single draw during evolution: %.6g)\n",
-                  o->genome.c_str(), r.mean, r.std, static_cast<long long>(o->draws),
+                  o->genome.path.c_str(), r.mean, r.std, static_cast<long long>(o->draws),
                   o->as_evolved ? ", as evolved" : "", genome.fitness);
     }
     return 0;
   });
 }};
+}
 
-}  // namespace
 }  // namespace evodyn::cli

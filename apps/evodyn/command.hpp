@@ -1,22 +1,40 @@
 #pragma once
-// Subcommands register themselves: each cmd_*.cpp holds one CommandRegistrar whose
-// setup adds the subcommand's options and returns the function that runs it.
+// A subcommand is a function that adds its options to a CLI11 app and returns the function that
+// runs it; main.cpp lists every subcommand explicitly.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "evodyn/config.hpp"
-#include "evodyn/error.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/config/config.hpp"
+#include "evodyn/io/genome_file.hpp"
+#include "evodyn/tasks/task_list.hpp"
 
 namespace evodyn::cli {
 
 using CommandRun = std::function<int()>;
 using CommandSetup = std::function<CommandRun(CLI::App&)>;
 
-struct CommandRegistrar {
-  CommandRegistrar(std::string name, std::string summary, CommandSetup setup);
+struct Command {
+  std::string name;  // "parent child" nests: "analyze gait" is `evodyn analyze gait`
+  std::string summary;
+  CommandSetup setup;
 };
+
+Command evolve_command();
+Command info_command();
+Command score_command();
+Command replay_command();
+Command render_command();
+Command body_command();
+Command analyze_behavior_command();
+Command analyze_clamp_command();
+Command analyze_gait_command();
+
+// The tasks the CLI offers.
+inline TaskCatalog tasks() { return shipped_task_kinds(); }
 
 // The options that pick an experiment: --config FILE, --set KEY=VALUE..., --seed, --threads.
 struct ExperimentOptions {
@@ -28,6 +46,20 @@ struct ExperimentOptions {
   // Applies --set, --seed and --threads to a config read from a file or a genome.
   void apply_overrides(Config& config) const;
   Config load() const;
+};
+
+// The options that pick a saved genome and the experiment it is played in: --genome FILE,
+// --model MJCF (sets task.model), --set KEY=VALUE...
+struct GenomeOptions {
+  std::string path, model;
+  std::vector<std::string> assignments;
+  void add_to(CLI::App& app, const std::string& model_help = "Swap the body: another MJCF file (sets task.model)");
+  // The genome as saved, checked against its task's architecture.
+  GenomeRecord read() const;
+  // Applies --set, then --model.
+  void apply_overrides(Config& config) const;
+  // read() with the overrides applied to its config.
+  GenomeRecord load() const;
 };
 
 }  // namespace evodyn::cli

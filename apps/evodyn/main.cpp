@@ -2,19 +2,16 @@
 #include <exception>
 
 #include "command.hpp"
-#include "evodyn/error.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/experiment/experiment.hpp"
 
 namespace evodyn::cli {
 namespace {
 
-struct Command {
-  std::string name, summary;
-  CommandSetup setup;
-};
-
-std::vector<Command>& commands() {
-  static std::vector<Command> list;
-  return list;
+std::vector<Command> commands() {
+  return {evolve_command(),  info_command(),           score_command(),         replay_command(),
+          render_command(),  body_command(),           analyze_behavior_command(), analyze_clamp_command(),
+          analyze_gait_command()};
 }
 
 // Scripts read the last line of stderr: a message from a library (MuJoCo's parser
@@ -27,10 +24,6 @@ void report(const char* kind, std::string message) {
 }
 
 }  // namespace
-
-CommandRegistrar::CommandRegistrar(std::string name, std::string summary, CommandSetup setup) {
-  commands().push_back({std::move(name), std::move(summary), std::move(setup)});
-}
 
 void ExperimentOptions::add_to(CLI::App& app, bool config_required) {
   auto* option = app.add_option("--config", config_path, "Experiment config (TOML), e.g. configs/chemotaxis.toml");
@@ -47,9 +40,28 @@ void ExperimentOptions::apply_overrides(Config& config) const {
 }
 
 Config ExperimentOptions::load() const {
-  Config config = Config::load_file(config_path);
+  Config config = load_experiment(config_path, tasks());
   apply_overrides(config);
   return config;
+}
+
+void GenomeOptions::add_to(CLI::App& app, const std::string& model_help) {
+  app.add_option("--genome", path, "Genome file (best.json, or one record of structures.json saved alone)")->required();
+  app.add_option("--model", model, model_help);
+  app.add_option("--set", assignments, "Override a config key of the genome's experiment: KEY=VALUE (repeatable)");
+}
+
+GenomeRecord GenomeOptions::read() const { return read_genome(path, tasks()); }
+
+void GenomeOptions::apply_overrides(Config& config) const {
+  for (const auto& a : assignments) config.set_from_string(a);
+  if (!model.empty()) config.set("task.model", model);
+}
+
+GenomeRecord GenomeOptions::load() const {
+  GenomeRecord genome = read();
+  apply_overrides(genome.config);
+  return genome;
 }
 
 }  // namespace evodyn::cli

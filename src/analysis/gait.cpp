@@ -5,7 +5,7 @@
 #include <numbers>
 #include <span>
 
-#include "evodyn/error.hpp"
+#include "evodyn/base/error.hpp"
 
 namespace evodyn {
 namespace {

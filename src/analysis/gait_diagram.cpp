@@ -2,8 +2,8 @@
 #include <algorithm>
 
 #include "evodyn/analysis/gait.hpp"
-#include "evodyn/error.hpp"
-#include "evodyn/plot.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/io/plot.hpp"
 
 namespace evodyn {
 

@@ -10,8 +10,8 @@
 #include <sstream>
 #include <vector>
 
-#include "evodyn/error.hpp"
-#include "evodyn/number_format.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/base/number_format.hpp"
 
 namespace evodyn {
 namespace {

@@ -1,12 +1,11 @@
-#include "evodyn/config.hpp"
+#include "evodyn/config/config.hpp"
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <toml++/toml.h>
 
-#include "evodyn/error.hpp"
-#include "evodyn/task.hpp"
+#include "evodyn/base/error.hpp"
 
 namespace evodyn {
 namespace {
@@ -106,19 +105,12 @@ const KeySpec* Schema::find(const std::string& key) const {
   return nullptr;
 }
 
-Schema schema_for_task(const std::string& task_name) {
-  Schema schema = core_schema();
-  const TaskKind& kind = find_task_kind(task_name);
-  if (kind.declare_keys) kind.declare_keys(schema);
-  return schema;
-}
-
 Config::Config(Schema schema, std::string source) : schema_(std::move(schema)), source_(std::move(source)) {
   for (const auto& spec : schema_.keys()) values_[spec.key] = spec.default_value;
 }
 
-Config Config::defaults(const std::string& task_name) {
-  Config config(schema_for_task(task_name), "defaults");
+Config Config::defaults(const std::string& task_name, const SchemaFor& schema_for) {
+  Config config(schema_for(task_name), "defaults");
   config.values_["task.name"] = task_name;
   return config;
 }
@@ -130,15 +122,15 @@ Config Config::for_scoring() const {
   return scoring;
 }
 
-Config Config::load_file(const std::string& path) {
+Config Config::load_file(const std::string& path, const SchemaFor& schema_for) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open config file");
   std::ostringstream text;
   text << in.rdbuf();
-  return from_toml_string(text.str(), path);
+  return from_toml_string(text.str(), path, schema_for);
 }
 
-Config Config::from_toml_string(const std::string& text, const std::string& source) {
+Config Config::from_toml_string(const std::string& text, const std::string& source, const SchemaFor& schema_for) {
   const toml::table table = parse_toml(text, source);
   std::vector<std::pair<std::string, const toml::node*>> entries;
   flatten_table(table, "", entries);
@@ -154,7 +146,7 @@ Config Config::from_toml_string(const std::string& text, const std::string& sour
 
   Schema schema;
   try {
-    schema = schema_for_task(task_name);
+    schema = schema_for(task_name);
   } catch (const Error& e) {
     throw Error(source + ": task.name: " + e.what());
   }
@@ -169,12 +161,12 @@ Config Config::from_toml_string(const std::string& text, const std::string& sour
   return config;
 }
 
-Config Config::from_json(const nlohmann::json& j, const std::string& source) {
+Config Config::from_json(const nlohmann::json& j, const std::string& source, const SchemaFor& schema_for) {
   if (!j.is_object() || !j.contains("task.name") || !j["task.name"].is_string())
     throw Error(source + ": config: missing task.name");
   Schema schema;
   try {
-    schema = schema_for_task(j["task.name"].get<std::string>());
+    schema = schema_for(j["task.name"].get<std::string>());
   } catch (const Error& e) {
     throw Error(source + ": config: " + e.what());
   }

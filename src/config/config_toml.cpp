@@ -1,10 +1,10 @@
-#include "evodyn/config_toml.hpp"
+#include "evodyn/config/config_toml.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <map>
 
-#include "evodyn/number_format.hpp"
+#include "evodyn/base/number_format.hpp"
 
 namespace evodyn {
 namespace {

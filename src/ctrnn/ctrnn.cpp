@@ -1,8 +1,8 @@
-#include "evodyn/ctrnn.hpp"
+#include "evodyn/ctrnn/ctrnn.hpp"
 
 #include <cmath>
 
-#include "evodyn/error.hpp"
+#include "evodyn/base/error.hpp"
 
 namespace evodyn {
 

@@ -1,4 +1,4 @@
-#include "evodyn/evaluator.hpp"
+#include "evodyn/eval/evaluator.hpp"
 
 #include <atomic>
 #include <condition_variable>
@@ -8,14 +8,15 @@
 
 namespace evodyn {
 
-double evaluate_guarded(Task& task, std::span<const double> params, std::uint64_t seed, bool& diverged) {
+double evaluate_guarded(const TaskModel& model, Episode& episode, std::span<const double> params, std::uint64_t seed,
+                        bool& diverged) {
   Rng rng(seed);
   try {
     diverged = false;
-    return task.evaluate(params, rng);
-  } catch (const SimulationDiverged&) {
+    return episode.evaluate(params, rng);
+  } catch (const EpisodeDiverged&) {
     diverged = true;
-    return task.worst_fitness();
+    return model.worst_error();
   }
 }
 
@@ -23,14 +24,14 @@ namespace {
 
 class SerialEvaluator final : public Evaluator {
  public:
-  explicit SerialEvaluator(TaskFactory factory) : task_(factory()) {}
+  explicit SerialEvaluator(TaskModelPtr model) : model_(std::move(model)), episode_(model_->start_episode()) {}
   BatchResult evaluate(std::span<const std::vector<double>> params,
                        std::span<const std::uint64_t> seeds) override {
     BatchResult result;
-    result.fitness.resize(params.size());
+    result.errors.resize(params.size());
     for (std::size_t i = 0; i < params.size(); ++i) {
       bool diverged = false;
-      result.fitness[i] = evaluate_guarded(*task_, params[i], seeds[i], diverged);
+      result.errors[i] = evaluate_guarded(*model_, *episode_, params[i], seeds[i], diverged);
       result.diverged += diverged;
     }
     return result;
@@ -38,16 +39,17 @@ class SerialEvaluator final : public Evaluator {
   int workers() const override { return 1; }
 
  private:
-  std::unique_ptr<Task> task_;
+  TaskModelPtr model_;
+  std::unique_ptr<Episode> episode_;
 };
 
-// Persistent workers, each owning a task instance; genomes are handed out through
-// an atomic counter, and each writes only its own slot of the result.
+// Persistent workers, each owning an episode of the shared model; genomes are handed out
+// through an atomic counter, and each writes only its own slot of the result.
 class ThreadedEvaluator final : public Evaluator {
  public:
-  ThreadedEvaluator(const TaskFactory& factory, int threads) {
-    tasks_.reserve(threads);
-    for (int t = 0; t < threads; ++t) tasks_.push_back(factory());
+  ThreadedEvaluator(TaskModelPtr model, int threads) : model_(std::move(model)) {
+    episodes_.reserve(threads);
+    for (int t = 0; t < threads; ++t) episodes_.push_back(model_->start_episode());
     for (int t = 0; t < threads; ++t) threads_.emplace_back([this, t] { worker(t); });
   }
   ~ThreadedEvaluator() override {
@@ -62,13 +64,13 @@ class ThreadedEvaluator final : public Evaluator {
   BatchResult evaluate(std::span<const std::vector<double>> params,
                        std::span<const std::uint64_t> seeds) override {
     BatchResult result;
-    result.fitness.resize(params.size());
+    result.errors.resize(params.size());
     diverged_flags_.assign(params.size(), 0);
     {
       std::lock_guard lock(mutex_);
       params_ = params;
       seeds_ = seeds;
-      out_ = result.fitness.data();
+      out_ = result.errors.data();
       next_.store(0);
       busy_ = static_cast<int>(threads_.size());
       failure_ = nullptr;
@@ -96,7 +98,7 @@ class ThreadedEvaluator final : public Evaluator {
       try {
         for (std::size_t i; (i = next_.fetch_add(1)) < params_.size();) {
           bool diverged = false;
-          out_[i] = evaluate_guarded(*tasks_[t], params_[i], seeds_[i], diverged);
+          out_[i] = evaluate_guarded(*model_, *episodes_[t], params_[i], seeds_[i], diverged);
           diverged_flags_[i] = diverged;
         }
       } catch (...) {
@@ -109,7 +111,8 @@ class ThreadedEvaluator final : public Evaluator {
     }
   }
 
-  std::vector<std::unique_ptr<Task>> tasks_;
+  TaskModelPtr model_;
+  std::vector<std::unique_ptr<Episode>> episodes_;
   std::vector<std::thread> threads_;
   std::mutex mutex_;
   std::condition_variable wake_, done_;
@@ -126,10 +129,10 @@ class ThreadedEvaluator final : public Evaluator {
 
 }  // namespace
 
-std::unique_ptr<Evaluator> make_evaluator(TaskFactory factory, int threads) {
+std::unique_ptr<Evaluator> make_evaluator(TaskModelPtr model, int threads) {
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (threads == 1) return std::make_unique<SerialEvaluator>(std::move(factory));
-  return std::make_unique<ThreadedEvaluator>(factory, threads);
+  if (threads == 1) return std::make_unique<SerialEvaluator>(std::move(model));
+  return std::make_unique<ThreadedEvaluator>(std::move(model), threads);
 }
 
 }  // namespace evodyn

@@ -1,9 +1,9 @@
-#include "evodyn/rescore.hpp"
+#include "evodyn/eval/rescore.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "evodyn/rng.hpp"
+#include "evodyn/base/rng.hpp"
 
 namespace evodyn {
 
@@ -20,7 +20,7 @@ Rescore rescore(Evaluator& evaluator, const std::vector<double>& params, std::ui
     std::vector<std::uint64_t> seeds(static_cast<std::size_t>(n));
     for (std::int64_t k = 0; k < n; ++k) seeds[k] = stream_seed(seed, 0, static_cast<std::uint64_t>(first + k));
     const BatchResult result = evaluator.evaluate(batch, seeds);
-    errors.insert(errors.end(), result.fitness.begin(), result.fitness.end());
+    errors.insert(errors.end(), result.errors.begin(), result.errors.end());
     r.diverged += static_cast<std::int64_t>(result.diverged);
   }
   double sum = 0.0;

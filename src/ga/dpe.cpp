@@ -1,6 +1,6 @@
 #include "evodyn/ga/dpe.hpp"
 
-#include "evodyn/error.hpp"
+#include "evodyn/base/error.hpp"
 
 namespace evodyn::ga {
 

@@ -4,8 +4,8 @@
 // the RNG words as decimal strings, since JSON readers may not keep 64-bit integers.
 #include <string>
 
-#include "evodyn/error.hpp"
-#include "evodyn/ga.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/ga/genetic_algorithm.hpp"
 
 namespace evodyn {
 namespace {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numeric>
 
-#include "evodyn/error.hpp"
-#include "evodyn/ga.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/ga/genetic_algorithm.hpp"
 #include "evodyn/ga/convergence.hpp"
 #include "evodyn/ga/dpe.hpp"
 #include "evodyn/ga/operators.hpp"

@@ -1,7 +1,7 @@
-#include "evodyn/encoding.hpp"
+#include "evodyn/genome/encoding.hpp"
 
-#include "evodyn/error.hpp"
-#include "evodyn/gray.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/genome/gray.hpp"
 
 namespace evodyn {
 

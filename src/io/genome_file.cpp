@@ -1,8 +1,7 @@
-#include "evodyn/genome_file.hpp"
+#include "evodyn/io/genome_file.hpp"
 
-#include "evodyn/atomic_file.hpp"
-#include "evodyn/error.hpp"
-#include "evodyn/task.hpp"
+#include "evodyn/base/read_file.hpp"
+#include "evodyn/base/error.hpp"
 
 namespace evodyn {
 
@@ -31,12 +30,12 @@ nlohmann::json genome_to_json(const GenomeRecord& r) {
   return j;
 }
 
-GenomeRecord genome_from_json(const nlohmann::json& j, const std::string& source) {
+GenomeRecord parse_genome(const nlohmann::json& j, const std::string& source, const SchemaFor& schema_for) {
   auto fail = [&](const std::string& why) -> GenomeRecord { throw Error(source + ": " + why); };
   if (!j.is_object()) return fail("not a genome file (expected a JSON object)");
   if (!j.contains("config")) return fail("missing 'config'");
   if (!j.contains("parameters") || !j["parameters"].is_array()) return fail("missing 'parameters' list");
-  GenomeRecord r{Config::from_json(j["config"], source)};
+  GenomeRecord r{Config::from_json(j["config"], source, schema_for)};
   try {
     r.parameters = j["parameters"].get<std::vector<double>>();
     if (j.contains("fitness")) r.fitness = j["fitness"].get<double>();
@@ -58,27 +57,16 @@ GenomeRecord genome_from_json(const nlohmann::json& j, const std::string& source
   } catch (const nlohmann::json::exception& e) {
     return fail(std::string("malformed field: ") + e.what());
   }
-  const auto task = make_task(r.config);
-  const std::size_t expected = task->parameters().size();
-  if (r.parameters.size() != expected)
-    return fail("genome has " + std::to_string(r.parameters.size()) + " parameters, task '" +
-                r.config.task_name() + "' needs " + std::to_string(expected));
-  const std::size_t expected_bits = expected * static_cast<std::size_t>(r.config.get_int("encoding.bits_per_parameter"));
-  if (!r.bits.empty() && r.bits.size() != expected_bits)
-    return fail("genome has " + std::to_string(r.bits.size()) + " bits, the architecture needs " +
-                std::to_string(expected_bits));
   return r;
 }
 
-GenomeRecord read_genome_file(const std::filesystem::path& path) {
+nlohmann::json parse_json_file(const std::filesystem::path& path) {
   const std::string text = read_file(path);
-  nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw Error(path.string() + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
   }
-  return genome_from_json(j, path.string());
 }
 
 }  // namespace evodyn

@@ -2,7 +2,7 @@
 // from a private temporary folder. Every user string reaches gnuplot inside a
 // single-quoted literal (quotes doubled, newlines removed) or is checked against
 // a whitelist, so titles and colours cannot inject commands.
-#include "evodyn/plot.hpp"
+#include "evodyn/io/plot.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -16,9 +16,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "evodyn/atomic_file.hpp"
-#include "evodyn/error.hpp"
-#include "evodyn/number_format.hpp"
+#include "evodyn/io/atomic_file.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/base/number_format.hpp"
 
 extern char** environ;
 

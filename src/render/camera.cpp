@@ -1,6 +1,6 @@
 #include "evodyn/render/camera.hpp"
 
-#include "evodyn/error.hpp"
+#include "evodyn/base/error.hpp"
 
 namespace evodyn {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "evodyn/error.hpp"
+#include "evodyn/base/error.hpp"
 
 namespace evodyn {
 

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <string>
 
-#include "evodyn/error.hpp"
+#include "evodyn/base/error.hpp"
 
 namespace evodyn {
 namespace {
@@ -39,7 +39,7 @@ void copy_with_positions(const mjModel* model, const mjData* from, mjData* to) {
 }
 
 OffscreenRenderer::OffscreenRenderer(const mjModel* model, const RenderSettings& settings)
-    : settings_(settings), layout_(copy_model(model)), view_(make_data(model)) {
+    : settings_(settings), layout_(copy_model(model)), view_(make_data(model)), planted_feet_(model) {
   if (settings.width < 16 || settings.height < 16 || settings.width > 8192 || settings.height > 8192)
     throw Error("render: width and height must be in [16, 8192], got " + std::to_string(settings.width) + "x" +
                 std::to_string(settings.height));
@@ -91,6 +91,7 @@ void OffscreenRenderer::render(const mjModel* model, const mjData* data, SceneCa
   const mjrRect viewport{0, 0, settings_.width, settings_.height};
   copy_with_positions(model, data, view_.get());
   mjv_updateScene(model, view_.get(), &options_, &perturb_, &camera.aim(view_.get()), mjCAT_ALL, &scene_);
+  planted_feet_.colour(model, &scene_);
   if (settings_.floor_grid) add_floor_grid(model, view_.get(), &scene_);
   add_path(path, path_width, &scene_);
   mjr_render(viewport, &scene_, &context_);

@@ -4,8 +4,9 @@
 
 #include <string>
 
-#include "evodyn/atomic_file.hpp"
-#include "evodyn/error.hpp"
+#include "evodyn/base/read_file.hpp"
+#include "evodyn/io/atomic_file.hpp"
+#include "evodyn/base/error.hpp"
 
 namespace evodyn {
 

@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "evodyn/error.hpp"
+#include "evodyn/base/error.hpp"
 #include "evodyn/render/png_file.hpp"
 #include "evodyn/render/video_writer.hpp"
 
@@ -164,7 +164,7 @@ class FrameRecorder : public StepObserver {
 
 }  // namespace
 
-FilmSummary render_episode(Task& task, std::span<const double> params, std::uint64_t seed, int trial,
+FilmSummary render_episode(const TaskModel& model, std::span<const double> params, std::uint64_t seed, int trial,
                            const RenderSettings& render, const CameraSettings& camera, const FilmSettings& film,
                            const std::filesystem::path& out) {
   if (!(film.fps > 0.0 && film.fps <= 240.0)) throw Error("render: --fps must be in (0, 240]");
@@ -172,9 +172,10 @@ FilmSummary render_episode(Task& task, std::span<const double> params, std::uint
   if (film.duration < 0.0) throw Error("render: --duration must be >= 0");
   if (film.frames_every < 0) throw Error("render: --frames-every must be >= 0");
 
+  const auto episode = model.start_episode();
   TimeSpan span;
   Rng probe(seed);
-  task.play(params, probe, trial, span);
+  episode->play(params, probe, trial, span);
   if (!span.seen()) throw Error("render: the task played no steps");
   const double length = film.duration > 0.0 ? std::min(film.duration, span.length()) : span.length();
   const double interval = film.speed / film.fps;
@@ -183,7 +184,7 @@ FilmSummary render_episode(Task& task, std::span<const double> params, std::uint
   std::filesystem::create_directories(out);
   FrameRecorder recorder(render, camera, film, frames, span.steps(), out);
   Rng rng(seed);
-  task.play(params, rng, trial, recorder);
+  episode->play(params, rng, trial, recorder);
   return recorder.finish();
 }
 

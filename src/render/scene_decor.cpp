@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <string_view>
 
 namespace evodyn {
 namespace {
@@ -70,6 +72,26 @@ void add_path(std::span<const WorldPoint> points, double width, mjvScene* scene)
     mjv_makeConnector(geom, mjGEOM_CAPSULE, width, a[0], a[1], a[2], b[0], b[1], b[2]);
     tag_as_decor(geom);
     geom->emission = 0.3f;
+  }
+}
+
+PlantedFeet::PlantedFeet(const mjModel* model) {
+  for (int pin = 0; pin < model->neq; ++pin) {
+    const char* name = mj_id2name(model, mjOBJ_EQUALITY, pin);
+    if (!name || std::string_view(name).substr(0, 4) != "pin_") continue;
+    const int geom = mj_name2id(model, mjOBJ_GEOM, ("foot_" + std::string(name + 4)).c_str());
+    if (geom >= 0) feet_.push_back({pin, geom});
+  }
+}
+
+void PlantedFeet::colour(const mjModel* shown, mjvScene* scene) const {
+  constexpr float kDown[4] = {0.12f, 0.12f, 0.12f, 1.0f};
+  for (const Foot& foot : feet_) {
+    if (!shown->eq_active[foot.pin]) continue;
+    for (int g = 0; g < scene->ngeom; ++g) {
+      mjvGeom& geom = scene->geoms[g];
+      if (geom.objtype == mjOBJ_GEOM && geom.objid == foot.geom) std::copy_n(kDown, 4, geom.rgba);
+    }
   }
 }
 

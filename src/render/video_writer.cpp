@@ -6,7 +6,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "evodyn/error.hpp"
+#include "evodyn/base/error.hpp"
 
 namespace evodyn {
 namespace {

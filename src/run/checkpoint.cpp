@@ -1,7 +1,8 @@
-#include "evodyn/checkpoint.hpp"
+#include "evodyn/run/checkpoint.hpp"
 
-#include "evodyn/atomic_file.hpp"
-#include "evodyn/error.hpp"
+#include "evodyn/base/read_file.hpp"
+#include "evodyn/io/atomic_file.hpp"
+#include "evodyn/base/error.hpp"
 
 namespace evodyn {
 namespace {

@@ -1,15 +1,14 @@
 #include <chrono>
 #include <cmath>
 
-#include "evodyn/atomic_file.hpp"
-#include "evodyn/checkpoint.hpp"
-#include "evodyn/config_toml.hpp"
-#include "evodyn/error.hpp"
-#include "evodyn/evaluator.hpp"
-#include "evodyn/genome_file.hpp"
-#include "evodyn/run.hpp"
-#include "evodyn/task.hpp"
-#include "run_outputs.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/config/config_toml.hpp"
+#include "evodyn/eval/evaluator.hpp"
+#include "evodyn/experiment/experiment.hpp"
+#include "evodyn/io/atomic_file.hpp"
+#include "evodyn/run/checkpoint.hpp"
+#include "evodyn/run/evolution_run.hpp"
+#include "evodyn/run/run_outputs.hpp"
 
 namespace evodyn {
 namespace {
@@ -22,16 +21,17 @@ constexpr std::uint64_t kGaSalt = 0x4741'5543'5344'3134ULL;
 
 class EvolutionRun {
  public:
-  EvolutionRun(const Config& config, fs::path dir, const RunOptions& options)
+  EvolutionRun(const Config& config, fs::path dir, TaskCatalog catalog, const RunOptions& options)
       : config_(config),
         dir_(std::move(dir)),
+        catalog_(catalog),
         options_(options),
-        task_(make_task(config_)),
-        fingerprint_(task_->fingerprint()),
-        ga_(GaSettings::from_config(config_), make_encoding(config_, *task_),
+        model_(load_task_model(config_, catalog_)),
+        fingerprint_(model_->fingerprint()),
+        ga_(ga_settings(config_), make_encoding(config_, model_->parameters()),
             mix64(static_cast<std::uint64_t>(config_.get_int("run.seed")) ^ kGaSalt)),
         threads_(options.threads.value_or(static_cast<int>(config_.get_int("run.threads")))),
-        evaluator_(make_evaluator([config = config_] { return make_task(config); }, threads_)),
+        evaluator_(make_evaluator(model_, threads_)),
         session_start_(Clock::now()) {}
 
   void restore(const Checkpoint& checkpoint, const fs::path& source) {
@@ -99,11 +99,11 @@ class EvolutionRun {
     const BatchResult result = evaluator_->evaluate(params_, seeds_);
     // JSON has no NaN or infinity: a non-finite error would make the checkpoint unreadable.
     for (std::size_t k = 0; k < indices.size(); ++k)
-      if (!std::isfinite(result.fitness[k]))
+      if (!std::isfinite(result.errors[k]))
         throw Error("task '" + config_.task_name() + "' returned a non-finite error (" +
-                    std::to_string(result.fitness[k]) + ") for genome " + std::to_string(indices[k]) +
+                    std::to_string(result.errors[k]) + ") for genome " + std::to_string(indices[k]) +
                     " of generation " + std::to_string(generation));
-    ga_.record(indices, result.fitness, static_cast<std::int64_t>(result.diverged));
+    ga_.record(indices, result.errors, static_cast<std::int64_t>(result.diverged));
     session_trials_ += static_cast<std::int64_t>(indices.size());
   }
 
@@ -127,7 +127,8 @@ class EvolutionRun {
     RunSummary s = summary(true);
     // Candidates are chosen and re-scored as `evodyn score` judges a genome: with the
     // evolution-only keys (such as trial-length jitter) at their scoring values.
-    const auto scoring = make_evaluator([config = config_.for_scoring()] { return make_task(config); }, threads_);
+    // The scoring model shares the compiled body with the evolution's (sim's shared models).
+    const auto scoring = make_evaluator(load_task_model(config_.for_scoring(), catalog_), threads_);
     std::vector<double> candidate_means;
     const std::size_t chosen = choose_final(*scoring, candidate_means);
     GenomeRecord best = ga_.saved_structures().empty()
@@ -211,8 +212,9 @@ class EvolutionRun {
 
   Config config_;
   fs::path dir_;
+  TaskCatalog catalog_;
   RunOptions options_;
-  std::unique_ptr<Task> task_;
+  TaskModelPtr model_;
   std::string fingerprint_;
   GeneticAlgorithm ga_;
   int threads_;
@@ -251,11 +253,11 @@ RunSummary summary_of_finished(const Checkpoint& c, const fs::path& dir, const f
 
 }  // namespace
 
-RunSummary start_run(const Config& config, const fs::path& dir, const RunOptions& options) {
+RunSummary start_run(const Config& config, const fs::path& dir, TaskCatalog catalog, const RunOptions& options) {
   if (fs::exists(dir / "checkpoint.json"))
     throw Error(dir.string() + ": already holds a run; continue it with --resume " + dir.string() +
                 " or choose another --out");
-  EvolutionRun run(config, dir, options);  // a bad task config fails here, before the folder exists
+  EvolutionRun run(config, dir, catalog, options);  // a bad task config fails here, before the folder exists
   std::error_code error;
   fs::create_directories(dir, error);
   if (error) throw Error(dir.string() + ": cannot create the run folder: " + error.message());
@@ -263,12 +265,12 @@ RunSummary start_run(const Config& config, const fs::path& dir, const RunOptions
   return run.run();
 }
 
-RunSummary resume_run(const fs::path& dir, const RunOptions& options) {
+RunSummary resume_run(const fs::path& dir, TaskCatalog catalog, const RunOptions& options) {
   const fs::path source = dir / "checkpoint.json";
   const Checkpoint checkpoint = read_checkpoint(source);
   if (checkpoint.finished) return summary_of_finished(checkpoint, dir, source);
-  const Config config = Config::from_json(checkpoint.config, source.string());
-  EvolutionRun run(config, dir, options);
+  const Config config = experiment_from_json(checkpoint.config, source.string(), catalog);
+  EvolutionRun run(config, dir, catalog, options);
   run.restore(checkpoint, source);
   return run.run();
 }

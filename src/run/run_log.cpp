@@ -1,6 +1,6 @@
-#include "evodyn/run_log.hpp"
+#include "evodyn/run/run_log.hpp"
 
-#include "evodyn/number_format.hpp"
+#include "evodyn/base/number_format.hpp"
 
 namespace evodyn {
 namespace {

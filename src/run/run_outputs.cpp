@@ -1,10 +1,10 @@
-#include "run_outputs.hpp"
+#include "evodyn/run/run_outputs.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "evodyn/atomic_file.hpp"
-#include "evodyn/plot.hpp"
+#include "evodyn/io/atomic_file.hpp"
+#include "evodyn/io/plot.hpp"
 
 namespace evodyn {
 

@@ -1,16 +1,20 @@
-#include "evodyn/mujoco_model.hpp"
+#include "evodyn/sim/mujoco_model.hpp"
 
 #include <atomic>
 #include <cstring>
+#include <map>
 #include <mutex>
 #include <vector>
 
-#include "evodyn/error.hpp"
+#include "evodyn/base/data_dir.hpp"
+#include "evodyn/base/error.hpp"
+#include "evodyn/base/read_file.hpp"
 
 namespace evodyn {
 namespace {
 
 std::atomic<std::size_t> warnings{0};
+std::atomic<std::size_t> compilations{0};
 
 void throw_on_error(const char* message) { throw Error(std::string("MuJoCo: ") + message); }
 void count_warning(const char*) { warnings.fetch_add(1, std::memory_order_relaxed); }
@@ -30,8 +34,10 @@ std::size_t mujoco_warning_count() { return warnings.load(); }
 std::filesystem::path resolve_model_path(const std::string& path) {
   std::filesystem::path given(path);
   if (std::filesystem::exists(given)) return given;
-  std::filesystem::path shipped = std::filesystem::path(EVODYN_SOURCE_DIR) / "mjcf" / given.filename();
-  if (!given.has_parent_path() && std::filesystem::exists(shipped)) return shipped;
+  if (!given.has_parent_path()) {
+    const std::filesystem::path shipped = data_dir() / "mjcf" / given.filename();
+    if (std::filesystem::exists(shipped)) return shipped;
+  }
   throw Error(path + ": model file not found");
 }
 
@@ -40,6 +46,7 @@ ModelPtr load_model(const std::string& path) {
   const std::filesystem::path resolved = resolve_model_path(path);
   char error[1000] = "";
   mjModel* m = nullptr;
+  compilations.fetch_add(1, std::memory_order_relaxed);
   try {
     m = mj_loadXML(resolved.c_str(), nullptr, error, sizeof error);
   } catch (const Error& e) {
@@ -60,6 +67,7 @@ ModelPtr load_model_from_string(const std::string& xml, const std::string& name,
   std::memcpy(vfs->filedata[index], xml.data(), xml.size());
   char error[1000] = "";
   mjModel* m = nullptr;
+  compilations.fetch_add(1, std::memory_order_relaxed);
   try {
     m = mj_loadXML(file.c_str(), vfs.get(), error, sizeof error);
   } catch (const Error& e) {
@@ -70,6 +78,26 @@ ModelPtr load_model_from_string(const std::string& xml, const std::string& name,
   if (!m) throw Error(name + ": " + error);
   return ModelPtr(m);
 }
+
+namespace {
+
+SharedModel shared(const std::string& path, bool simulation_only) {
+  static std::mutex mutex;
+  static std::map<std::string, SharedModel> compiled;
+  const std::filesystem::path resolved = std::filesystem::absolute(resolve_model_path(path));
+  const std::string key = std::string(simulation_only ? "simulation:" : "display:") + resolved.string() + '\0' +
+                          read_file(resolved);
+  std::lock_guard lock(mutex);
+  auto& model = compiled[key];
+  if (!model) model = simulation_only ? load_simulation_model(path) : load_model(path);
+  return model;
+}
+
+}  // namespace
+
+SharedModel shared_model(const std::string& path) { return shared(path, false); }
+SharedModel shared_simulation_model(const std::string& path) { return shared(path, true); }
+std::size_t mjcf_compilations() { return compilations.load(); }
 
 ModelPtr copy_model(const mjModel* model) {
   install_mujoco_handlers();

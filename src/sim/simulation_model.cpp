@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "evodyn/mujoco_model.hpp"
+#include "evodyn/sim/mujoco_model.hpp"
 
 namespace evodyn {
 namespace {

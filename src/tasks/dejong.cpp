@@ -5,7 +5,7 @@
 #include <functional>
 #include <vector>
 
-#include "evodyn/task.hpp"
+#include "evodyn/eval/task.hpp"
 
 namespace evodyn {
 namespace dejong {
@@ -61,9 +61,25 @@ struct Function {
   double worst;  // the function's largest value on its domain (F4: without noise)
 };
 
-class DeJongTask final : public Task {
+class DeJongEpisode final : public Episode {
  public:
-  DeJongTask(const Function& function, const Config& config) : function_(function) {
+  explicit DeJongEpisode(const Function& function) : function_(function) {}
+  double evaluate(std::span<const double> params, Rng& rng) override { return function_.f(params, rng); }
+
+ private:
+  const Function& function_;
+};
+
+std::vector<ParamSpec> variables_of(const Function& function) {
+  std::vector<ParamSpec> params;
+  for (std::size_t i = 0; i < function.variables; ++i)
+    params.push_back({std::string("x").append(std::to_string(i + 1)), ParamKind::Weight});
+  return params;
+}
+
+class DeJongModel final : public TaskModel {
+ public:
+  DeJongModel(const Function& function, const Config& config) : function_(function), params_(variables_of(function)) {
     const auto& range = config.get_list("encoding.weight_range");
     if (range.size() != 2 || range[0] != -function.bound || range[1] != function.bound) {
       const std::string bound = format(function.bound);
@@ -73,12 +89,10 @@ class DeJongTask final : public Task {
       message.append("]; set encoding.weight_range to that domain");
       throw Error(message);
     }
-    for (std::size_t i = 0; i < function.variables; ++i)
-      params_.push_back({std::string("x").append(std::to_string(i + 1)), ParamKind::Weight});
   }
   const std::vector<ParamSpec>& parameters() const override { return params_; }
-  double evaluate(std::span<const double> params, Rng& rng) override { return function_.f(params, rng); }
-  double worst_fitness() const override { return function_.worst; }
+  double worst_error() const override { return function_.worst; }
+  std::unique_ptr<Episode> start_episode() const override { return std::make_unique<DeJongEpisode>(function_); }
 
  private:
   static std::string format(double v) {
@@ -114,17 +128,17 @@ const std::array<Function, 5>& functions() {
   return all;
 }
 
-TaskKind kind_of(const Function& function) {
-  return TaskKind{function.task_name, function.summary, nullptr, [&function](const Config& config) {
-                    return std::unique_ptr<Task>(std::make_unique<DeJongTask>(function, config));
-                  }};
+}  // namespace
+
+std::vector<TaskKind> dejong_task_kinds() {
+  std::vector<TaskKind> kinds;
+  for (const Function& function : functions())
+    kinds.push_back(TaskKind{function.task_name, function.summary, nullptr,
+                             [&function](const Config&) { return variables_of(function); },
+                             [&function](const Config& config) -> TaskModelPtr {
+                               return std::make_shared<DeJongModel>(function, config);
+                             }});
+  return kinds;
 }
 
-TaskRegistrar f1{kind_of(functions()[0])};
-TaskRegistrar f2{kind_of(functions()[1])};
-TaskRegistrar f3{kind_of(functions()[2])};
-TaskRegistrar f4{kind_of(functions()[3])};
-TaskRegistrar f5{kind_of(functions()[4])};
-
-}  // namespace
 }  // namespace evodyn

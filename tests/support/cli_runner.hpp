@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "evodyn/atomic_file.hpp"
+#include "evodyn/base/read_file.hpp"
+#include "evodyn/io/atomic_file.hpp"
 
 extern char** environ;
 

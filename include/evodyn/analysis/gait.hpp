@@ -1,6 +1,6 @@
 #pragma once
-// What a walk looked like, step by step, and the gait it amounts to: the walker
-// task records a GaitTrace; the analysis turns it into speed, stepping frequency,
+// The gait a walk amounts to: the walker task traces a GaitTrace
+// (tasks/walker/trace.hpp); the analysis turns it into speed, stepping frequency,
 // duty factor, phases relative to L1 and a tripod verdict, and draws the gait
 // diagram (Fig. 13: one row per leg, black bars for swing).
 #include <cstdint>
@@ -11,20 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-namespace evodyn {
+#include "evodyn/tasks/walker/trace.hpp"
 
-struct GaitTrace {
-  double dt = 0.1;                               // time between samples
-  std::vector<std::string> legs;                 // labels in body order: L1, L2, L3, R1, R2, R3 ...
-  std::vector<double> time;                      // one entry per sample
-  std::vector<double> body_x;                    // forward position of the body
-  std::vector<double> body_velocity;             // forward velocity
-  std::vector<std::vector<std::uint8_t>> foot_down;  // [sample][leg]: 1 = stance
-  std::vector<std::vector<double>> leg_angle;        // [sample][leg], radians, positive = forward
-  // [sample]: 1 = statically stable (centre of mass over the support polygon).
-  // Optional: left empty, the analysis reports no stability figures.
-  std::vector<std::uint8_t> stable;
-};
+namespace evodyn {
 
 struct GaitOptions {
   // Time skipped at the start of the trace, so the transient from random leg

@@ -4,7 +4,7 @@
 #include <span>
 #include <vector>
 
-#include "evodyn/encoding.hpp"
+#include "evodyn/genome/encoding.hpp"
 
 namespace evodyn::ga {
 

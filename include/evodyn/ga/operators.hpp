@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <span>
 
-#include "evodyn/encoding.hpp"
-#include "evodyn/rng.hpp"
+#include "evodyn/genome/encoding.hpp"
+#include "evodyn/base/rng.hpp"
 
 namespace evodyn::ga {
 

@@ -5,8 +5,8 @@
 #include <span>
 #include <vector>
 
-#include "evodyn/encoding.hpp"
-#include "evodyn/ga.hpp"
+#include "evodyn/genome/encoding.hpp"
+#include "evodyn/ga/genetic_algorithm.hpp"
 
 namespace evodyn::ga {
 

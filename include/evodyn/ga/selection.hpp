@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <span>
 
-#include "evodyn/rng.hpp"
+#include "evodyn/base/rng.hpp"
 
 namespace evodyn::ga {
 

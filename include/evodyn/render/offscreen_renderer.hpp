@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "evodyn/mujoco_model.hpp"
+#include "evodyn/sim/mujoco_model.hpp"
 #include "evodyn/render/camera.hpp"
 #include "evodyn/render/image.hpp"
 #include "evodyn/render/scene_decor.hpp"
@@ -73,6 +73,7 @@ class OffscreenRenderer {
   mjrContext context_;
   mjvOption options_;
   mjvPerturb perturb_;
+  PlantedFeet planted_feet_;
 };
 
 }  // namespace evodyn

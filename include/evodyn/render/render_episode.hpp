@@ -9,9 +9,9 @@
 #include <span>
 #include <string>
 
+#include "evodyn/eval/task.hpp"
 #include "evodyn/render/camera.hpp"
 #include "evodyn/render/offscreen_renderer.hpp"
-#include "evodyn/task.hpp"
 
 namespace evodyn {
 
@@ -39,7 +39,7 @@ struct FilmSummary {
 // Plays `trial` twice with the same seed: once unrendered to learn its length
 // (so the filmstrip can be spaced evenly), once filmed. Writes into `out`:
 // frames/frame_00000.png..., video.mp4, filmstrip.png.
-FilmSummary render_episode(Task& task, std::span<const double> params, std::uint64_t seed, int trial,
+FilmSummary render_episode(const TaskModel& model, std::span<const double> params, std::uint64_t seed, int trial,
                            const RenderSettings& render, const CameraSettings& camera, const FilmSettings& film,
                            const std::filesystem::path& out);
 

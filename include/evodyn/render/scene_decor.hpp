@@ -7,6 +7,7 @@
 
 #include <array>
 #include <span>
+#include <vector>
 
 namespace evodyn {
 
@@ -21,5 +22,20 @@ void add_path(std::span<const WorldPoint> points, double width, mjvScene* scene)
 
 // The grid spacing for a plane of these half-sizes.
 double grid_spacing(double half_x, double half_y);
+
+// Feet on the ground drawn dark: the leg naming convention (top of mjcf/insect.xml) pairs each
+// equality pin_LABEL with the geom foot_LABEL, and a foot is down while its pin is active in
+// the model an episode shows (its private copy, which switches the pins).
+class PlantedFeet {
+ public:
+  explicit PlantedFeet(const mjModel* model);
+  void colour(const mjModel* shown, mjvScene* scene) const;
+
+ private:
+  struct Foot {
+    int pin, geom;
+  };
+  std::vector<Foot> feet_;
+};
 
 }  // namespace evodyn

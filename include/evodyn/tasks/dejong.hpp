@@ -6,8 +6,17 @@
 // the task refuses any other range, so a run always optimises the real function).
 #include <span>
 
-#include "evodyn/encoding.hpp"
-#include "evodyn/rng.hpp"
+#include <vector>
+
+#include "evodyn/base/rng.hpp"
+#include "evodyn/eval/task.hpp"
+
+namespace evodyn {
+
+// The five task kinds dejong_f1 ... dejong_f5.
+std::vector<TaskKind> dejong_task_kinds();
+
+}  // namespace evodyn
 
 namespace evodyn::dejong {
 

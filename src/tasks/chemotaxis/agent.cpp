@@ -1,7 +1,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "evodyn/tasks/chemotaxis.hpp"
+#include "evodyn/sim/divergence.hpp"
+#include "evodyn/tasks/chemotaxis/task.hpp"
 
 namespace evodyn {
 namespace {
@@ -55,37 +56,54 @@ double ChemotaxisArena::farthest_corner_distance() const {
   return std::hypot(dx, dy);
 }
 
-ChemotaxisAgent::ChemotaxisAgent(const Config& config)
-    : architecture_(parse_chemotaxis_architecture(config.get_string("task.architecture"))),
+ChemotaxisModel::ChemotaxisModel(const Config& config)
+    : model_path_(config.get_string("task.model")),
+      architecture_(parse_chemotaxis_architecture(config.get_string("task.architecture"))),
       layout_(&chemotaxis_layout(architecture_)) {
-  const std::string& path = config.get_string("task.model");
-  model_path_ = path;
-  model_ = load_simulation_model(path);
-  check_body_plan(model_.get(), path);
-  data_ = make_data(model_.get());
-  arena_ = read_arena(model_.get(), path);
+  model_ = shared_simulation_model(model_path_);
+  check_body_plan(model_.get(), model_path_);
+  arena_ = read_arena(model_.get(), model_path_);
   const double decades = config.get_double("task.field_decades");
   field_ = ChemicalField::spanning(arena_.patch_x, arena_.patch_y, arena_.farthest_corner_distance(), decades);
   sensor_.transform = parse_sensor_transform(config.get_string("task.sensor_transform"));
   sensor_.gain = config.get_double("task.sensor_gain");
   sensor_.decades = decades;
   for (const auto& site : layout_->sensor_sites)
-    sensor_site_ids_.push_back(required_id(model_.get(), path, mjOBJ_SITE, "site", site));
-  intensity_.assign(sensor_site_ids_.size(), 0.0);
-  network_.resize(layout_->neurons);
+    sensor_site_ids_.push_back(required_id(model_.get(), model_path_, mjOBJ_SITE, "site", site));
+  parameters_ = chemotaxis_parameters(architecture_);
+  starts_ = chemotaxis_starts(config, arena_);
+  steps_ = steps_for(config.get_double("task.duration"));
+  jitter_ = config.get_double("task.duration_jitter");
+  const auto& range = config.get_list("task.neuron_state_range");
+  if (range.size() != 2 || range[0] > range[1])
+    throw Error(config.source() + ": task.neuron_state_range: must be [lo, hi] with lo <= hi");
+  state_lo_ = range[0];
+  state_hi_ = range[1];
 }
 
-int ChemotaxisAgent::steps_for(double duration) const {
+int ChemotaxisModel::steps_for(double duration) const {
   return static_cast<int>(std::lround(duration / dt()));
 }
 
+ChemotaxisAgent::ChemotaxisAgent(const ChemotaxisModel& model)
+    : world_(model), data_(make_data(model.simulation_model())), intensity_(model.sensor_site_ids().size(), 0.0) {
+  network_.resize(model.layout().neurons);
+}
+
+const ChemotaxisArena& ChemotaxisAgent::arena() const { return world_.arena(); }
+const ChemotaxisLayout& ChemotaxisAgent::layout() const { return world_.layout(); }
+const mjModel* ChemotaxisAgent::model() const { return world_.simulation_model(); }
+double ChemotaxisAgent::dt() const { return world_.dt(); }
+
+int ChemotaxisAgent::steps_for(double duration) const { return world_.steps_for(duration); }
+
 void ChemotaxisAgent::set_parameters(std::span<const double> params) {
-  build_chemotaxis_network(architecture_, params, network_);
+  build_chemotaxis_network(world_.architecture(), params, network_);
 }
 
 void ChemotaxisAgent::reset(const ChemotaxisStart& start, std::span<const double> neuron_states) {
-  mj_resetData(model_.get(), data_.get());
-  const double limit = arena_.limit();
+  mj_resetData(model(), data_.get());
+  const double limit = arena().limit();
   data_->qpos[0] = std::clamp(start.x, -limit, limit);
   data_->qpos[1] = std::clamp(start.y, -limit, limit);
   data_->qpos[2] = start.heading;
@@ -94,21 +112,23 @@ void ChemotaxisAgent::reset(const ChemotaxisStart& start, std::span<const double
 }
 
 void ChemotaxisAgent::step() {
-  const mjModel* m = model_.get();
+  const mjModel* m = world_.simulation_model();
   mjData* d = data_.get();
+  const ChemotaxisLayout& layout = world_.layout();
+  const std::vector<int>& sites = world_.sensor_site_ids();
   mj_step1(m, d);
-  for (std::size_t k = 0; k < sensor_site_ids_.size(); ++k) {
-    const double* p = d->site_xpos + 3 * sensor_site_ids_[k];
-    intensity_[k] = field_.intensity(p[0], p[1]);
-    network_.set_input(layout_->sensor_neurons[k], sensor_.input(intensity_[k]));
+  for (std::size_t k = 0; k < sites.size(); ++k) {
+    const double* p = d->site_xpos + 3 * sites[k];
+    intensity_[k] = world_.field().intensity(p[0], p[1]);
+    network_.set_input(layout.sensor_neurons[k], world_.sensor_model().input(intensity_[k]));
   }
   network_.step(m->opt.timestep);
-  d->ctrl[0] = network_.output(layout_->motor_left);
-  d->ctrl[1] = network_.output(layout_->motor_right);
+  d->ctrl[0] = network_.output(layout.motor_left);
+  d->ctrl[1] = network_.output(layout.motor_right);
   mj_step2(m, d);
   // Boundary rule: the centre is held one body radius inside the arena; the velocity
   // component into the wall is dropped so observers see the motion that happened.
-  const double limit = arena_.limit();
+  const double limit = world_.arena().limit();
   for (int axis = 0; axis < 2; ++axis) {
     if (d->qpos[axis] > limit || d->qpos[axis] < -limit) {
       d->qpos[axis] = std::clamp(d->qpos[axis], -limit, limit);
@@ -119,7 +139,7 @@ void ChemotaxisAgent::step() {
 
 void ChemotaxisAgent::show(StepObserver& observer, double time) {
   if (!display_model_) {
-    display_model_ = load_model(model_path_);
+    display_model_ = shared_model(world_.model_path());
     display_data_ = make_data(display_model_.get());
   }
   const mjModel* m = display_model_.get();
@@ -133,16 +153,10 @@ void ChemotaxisAgent::show(StepObserver& observer, double time) {
   observer.on_step(m, shown, time);
 }
 
-void ChemotaxisAgent::check_finite() const {
-  const mjData* d = data_.get();
-  const int flagged = d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADQVEL].number +
-                      d->warning[mjWARN_BADQPOS].number;
-  if (flagged > 0 || !std::isfinite(d->qpos[0] + d->qpos[1] + d->qpos[2]))
-    throw SimulationDiverged("chemotaxis: simulation diverged");
-}
+void ChemotaxisAgent::check_finite() const { check_divergence(model(), data_.get(), "chemotaxis"); }
 
 double ChemotaxisAgent::distance_to_patch() const {
-  return std::hypot(x() - arena_.patch_x, y() - arena_.patch_y);
+  return std::hypot(x() - arena().patch_x, y() - arena().patch_y);
 }
 
 }  // namespace evodyn

@@ -1,8 +1,8 @@
-#include "evodyn/tasks/chemotaxis_field.hpp"
+#include "evodyn/tasks/chemotaxis/field.hpp"
 
 #include <cmath>
 
-#include "evodyn/error.hpp"
+#include "evodyn/base/error.hpp"
 
 namespace evodyn {
 

@@ -1,6 +1,6 @@
-#include "evodyn/tasks/chemotaxis_network.hpp"
+#include "evodyn/tasks/chemotaxis/network.hpp"
 
-#include "evodyn/error.hpp"
+#include "evodyn/base/error.hpp"
 
 namespace evodyn {
 namespace {

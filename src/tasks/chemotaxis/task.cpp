@@ -2,16 +2,14 @@
 #include <cmath>
 #include <numbers>
 
-#include "evodyn/tasks/chemotaxis.hpp"
+#include "evodyn/tasks/chemotaxis/task.hpp"
 
 namespace evodyn {
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 
-}  // namespace
-
-void declare_chemotaxis_keys(Schema& s) {
+void declare_keys(Schema& s) {
   using T = ValueType;
   constexpr double inf = std::numeric_limits<double>::infinity();
   s.add({"task.model", T::String, std::string("chemotaxis.xml"),
@@ -46,6 +44,8 @@ void declare_chemotaxis_keys(Schema& s) {
          "Analyses: a trial succeeds when it ends within this distance (px) of the patch centre", 0, inf});
 }
 
+}  // namespace
+
 std::vector<ChemotaxisStart> chemotaxis_starts(const Config& config, const ChemotaxisArena& arena) {
   std::vector<ChemotaxisStart> starts;
   const auto& explicit_starts = config.get_list("task.starts");
@@ -74,26 +74,12 @@ std::vector<ChemotaxisStart> chemotaxis_starts(const Config& config, const Chemo
   return starts;
 }
 
-ChemotaxisTask::ChemotaxisTask(const Config& config)
-    : agent_(config),
-      parameters_(chemotaxis_parameters(agent_.architecture())),
-      starts_(chemotaxis_starts(config, agent_.arena())),
-      steps_(agent_.steps_for(config.get_double("task.duration"))),
-      jitter_(config.get_double("task.duration_jitter")),
-      states_(agent_.layout().neurons) {
-  const auto& range = config.get_list("task.neuron_state_range");
-  if (range.size() != 2 || range[0] > range[1])
-    throw Error(config.source() + ": task.neuron_state_range: must be [lo, hi] with lo <= hi");
-  state_lo_ = range[0];
-  state_hi_ = range[1];
-}
-
-void ChemotaxisTask::draw_states(Rng& rng, std::span<double> states) const {
+void ChemotaxisModel::draw_states(Rng& rng, std::span<double> states) const {
   for (double& s : states) s = rng.uniform(state_lo_, state_hi_);
 }
 
-ChemotaxisStart ChemotaxisTask::random_start(Rng& rng) const {
-  const double limit = agent_.arena().limit();
+ChemotaxisStart ChemotaxisModel::random_start(Rng& rng) const {
+  const double limit = arena_.limit();
   ChemotaxisStart start;
   start.x = rng.uniform(-limit, limit);
   start.y = rng.uniform(-limit, limit);
@@ -101,13 +87,29 @@ ChemotaxisStart ChemotaxisTask::random_start(Rng& rng) const {
   return start;
 }
 
-int ChemotaxisTask::trial_steps(Rng& rng) const {
+int ChemotaxisModel::trial_steps(Rng& rng) const {
   if (jitter_ == 0.0) return steps_;
   return std::max(1, static_cast<int>(std::lround(steps_ * (1.0 + jitter_ * rng.uniform(-1.0, 1.0)))));
 }
 
-double ChemotaxisTask::run_trial(const ChemotaxisStart& start, Rng& rng, int steps, StepObserver* observer) {
-  draw_states(rng, states_);
+std::string ChemotaxisModel::fingerprint() const {
+  Fingerprint f;
+  add_model(f, model_.get());
+  return f.hex();
+}
+
+double ChemotaxisModel::worst_error() const {
+  const double dx = arena_.limit() + std::abs(arena_.patch_x), dy = arena_.limit() + std::abs(arena_.patch_y);
+  return dx * dx + dy * dy;
+}
+
+std::unique_ptr<Episode> ChemotaxisModel::start_episode() const { return std::make_unique<ChemotaxisEpisode>(*this); }
+
+ChemotaxisEpisode::ChemotaxisEpisode(const ChemotaxisModel& model)
+    : model_(model), agent_(model), states_(model.layout().neurons) {}
+
+double ChemotaxisEpisode::run_trial(const ChemotaxisStart& start, Rng& rng, int steps, StepObserver* observer) {
+  model_.draw_states(rng, states_);
   agent_.reset(start, states_);
   const double dt = agent_.dt();
   for (int s = 1; s <= steps; ++s) {
@@ -118,46 +120,36 @@ double ChemotaxisTask::run_trial(const ChemotaxisStart& start, Rng& rng, int ste
   return agent_.distance_to_patch();
 }
 
-double ChemotaxisTask::evaluate(std::span<const double> params, Rng& rng) {
+double ChemotaxisEpisode::evaluate(std::span<const double> params, Rng& rng) {
   agent_.set_parameters(params);
   double sum = 0.0;
-  for (const auto& start : starts_) {
-    const double d = run_trial(start, rng, trial_steps(rng), nullptr);
+  for (const auto& start : model_.starts()) {
+    const double d = run_trial(start, rng, model_.trial_steps(rng), nullptr);
     sum += d * d;
   }
-  return sum / static_cast<double>(starts_.size());
+  return sum / static_cast<double>(model_.starts().size());
 }
 
-std::string ChemotaxisTask::fingerprint() const {
-  Fingerprint f;
-  add_model(f, agent_.model());
-  return f.hex();
-}
-
-double ChemotaxisTask::worst_fitness() const {
-  const ChemotaxisArena& a = agent_.arena();
-  const double dx = a.limit() + std::abs(a.patch_x), dy = a.limit() + std::abs(a.patch_y);
-  return dx * dx + dy * dy;
-}
-
-void ChemotaxisTask::play(std::span<const double> params, Rng& rng, int trial, StepObserver& observer) {
-  if (trial < 0 || trial >= static_cast<int>(starts_.size()))
+void ChemotaxisEpisode::play(std::span<const double> params, Rng& rng, int trial, StepObserver& observer) {
+  const auto& starts = model_.starts();
+  if (trial < 0 || trial >= static_cast<int>(starts.size()))
     throw Error("chemotaxis: trial " + std::to_string(trial) + " does not exist (the task has " +
-                std::to_string(starts_.size()) + " starts)");
+                std::to_string(starts.size()) + " starts)");
   agent_.set_parameters(params);
   // The same draws as evaluate() makes for this trial: skip the earlier trials' states.
   for (int t = 0; t < trial; ++t) {
-    trial_steps(rng);
-    draw_states(rng, states_);
+    model_.trial_steps(rng);
+    model_.draw_states(rng, states_);
   }
-  run_trial(starts_[trial], rng, trial_steps(rng), &observer);
+  run_trial(starts[trial], rng, model_.trial_steps(rng), &observer);
 }
 
-namespace {
+TaskKind chemotaxis_task_kind() {
+  return TaskKind{"chemotaxis", "Find and stay at a food patch by its chemical signal (section 3)", declare_keys,
+                  [](const Config& config) {
+                    return chemotaxis_parameters(parse_chemotaxis_architecture(config.get_string("task.architecture")));
+                  },
+                  [](const Config& config) -> TaskModelPtr { return std::make_shared<ChemotaxisModel>(config); }};
+}
 
-TaskRegistrar registrar{TaskKind{
-    "chemotaxis", "Find and stay at a food patch by its chemical signal (section 3)", declare_chemotaxis_keys,
-    [](const Config& config) -> std::unique_ptr<Task> { return std::make_unique<ChemotaxisTask>(config); }}};
-
-}  // namespace
 }  // namespace evodyn

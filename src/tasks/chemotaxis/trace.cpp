@@ -1,11 +1,13 @@
-#include "evodyn/tasks/chemotaxis_analysis.hpp"
+#include <numbers>
+
+#include "evodyn/tasks/chemotaxis/trace.hpp"
 
 namespace evodyn {
 
-ChemotaxisTrace record_chemotaxis_trial(ChemotaxisTask& task, const ChemotaxisStart& start, Rng& rng, int steps) {
-  ChemotaxisAgent& agent = task.agent();
+ChemotaxisTrace trace_chemotaxis_trial(ChemotaxisEpisode& episode, const ChemotaxisStart& start, Rng& rng, int steps) {
+  ChemotaxisAgent& agent = episode.agent();
   std::vector<double> states(agent.layout().neurons);
-  task.draw_states(rng, states);
+  episode.model().draw_states(rng, states);
   agent.reset(start, states);
   ChemotaxisTrace trace;
   trace.dt = agent.dt();
@@ -28,5 +30,24 @@ ChemotaxisTrace record_chemotaxis_trial(ChemotaxisTask& task, const ChemotaxisSt
   agent.check_finite();
   return trace;
 }
+
+std::vector<ChemotaxisStart> play_starts(const ChemotaxisModel& model,
+                                             const std::vector<std::vector<double>>& explicit_starts,
+                                             int random_count, std::uint64_t seed) {
+  std::vector<ChemotaxisStart> starts;
+  for (const auto& s : explicit_starts) {
+    if (s.size() != 3) throw Error("--start: expected X,Y,HEADING (px, px, degrees)");
+    starts.push_back({s[0], s[1], s[2] * std::numbers::pi / 180.0});
+  }
+  if (!starts.empty()) return starts;
+  if (random_count > 0) {
+    Rng rng(stream_seed(seed, 0, 0));
+    for (int k = 0; k < random_count; ++k) starts.push_back(model.random_start(rng));
+    return starts;
+  }
+  return model.starts();
+}
+
+Rng play_rng(std::uint64_t seed, std::size_t trial) { return Rng(stream_seed(seed, 1, trial)); }
 
 }  // namespace evodyn

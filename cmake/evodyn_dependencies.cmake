@@ -1,0 +1,10 @@
+# The Debian packages evodyn builds against (scripts/install-deps.sh installs them). The
+# installed package's evodynConfig.cmake finds the same ones for its users.
+find_package(Threads REQUIRED)
+find_package(mujoco REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)

@@ -1,0 +1,35 @@
+#pragma once
+// Maps a batch of decoded genomes to errors. Each genome i of a batch draws its
+// noise from its own stream, seeded by seeds[i], so the result is the same however
+// the batch is split across workers (threads now, processes later).
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "evodyn/eval/task.hpp"
+
+namespace evodyn {
+
+struct BatchResult {
+  std::vector<double> errors;
+  std::size_t diverged = 0;  // genomes whose episode blew up (given the worst error)
+};
+
+class Evaluator {
+ public:
+  virtual ~Evaluator() = default;
+  virtual BatchResult evaluate(std::span<const std::vector<double>> params,
+                               std::span<const std::uint64_t> seeds) = 0;
+  virtual int workers() const = 0;
+};
+
+// Every worker starts its own episode of the one shared model.
+// threads <= 0: one per hardware core. threads == 1: evaluates on the calling thread.
+std::unique_ptr<Evaluator> make_evaluator(TaskModelPtr model, int threads);
+
+// Scores one genome on one episode, turning a divergence into the model's worst error.
+double evaluate_guarded(const TaskModel& model, Episode& episode, std::span<const double> params, std::uint64_t seed,
+                        bool& diverged);
+
+}  // namespace evodyn

@@ -1,0 +1,43 @@
+#pragma once
+// An experiment is a config whose schema is the core keys (ga.*, encoding.*, run.*) plus the
+// task.* keys of the task it names. Loading one picks that schema from a catalog of task kinds,
+// so the config parser knows no tasks and a program decides which tasks it offers.
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <span>
+#include <string>
+
+#include "evodyn/config/config.hpp"
+#include "evodyn/eval/task.hpp"
+#include "evodyn/ga/genetic_algorithm.hpp"
+#include "evodyn/genome/encoding.hpp"
+#include "evodyn/io/genome_file.hpp"
+
+namespace evodyn {
+
+// The keys every experiment has (task.name, ga.*, encoding.*, run.*).
+Schema core_schema();
+// core_schema() plus the keys of the named kind of `catalog`.
+SchemaFor experiment_schemas(TaskCatalog catalog);
+
+Config load_experiment(const std::string& path, TaskCatalog catalog);
+Config experiment_from_toml(const std::string& text, const std::string& source, TaskCatalog catalog);
+Config experiment_from_json(const nlohmann::json& j, const std::string& source, TaskCatalog catalog);
+Config experiment_defaults(const std::string& task_name, TaskCatalog catalog);
+
+GaSettings ga_settings(const Config& config);
+// ga.mode's word for a search mode, and every such word.
+const char* search_mode_name(SearchMode mode);
+std::vector<std::string> search_mode_names();
+// The encoding of `parameters` with the config's bit count and kind ranges.
+Encoding make_encoding(const Config& config, const std::vector<ParamSpec>& parameters);
+// Loads the model of the task the config names (compiling its MJCF, if it has one).
+TaskModelPtr load_task_model(const Config& config, TaskCatalog catalog);
+
+// Reads a genome file and checks it against the architecture of its task: the parameter and
+// bit counts must match. Errors name the file.
+GenomeRecord read_genome(const std::filesystem::path& path, TaskCatalog catalog);
+GenomeRecord genome_from_json(const nlohmann::json& j, const std::string& source, TaskCatalog catalog);
+
+}  // namespace evodyn

@@ -1,0 +1,61 @@
+#pragma once
+// An evolution run: the GA, the task's model with an episode per evaluation worker, and a
+// run folder that holds everything the run produces (config.toml, log.csv, dpe.log,
+// best.json, structures.json, checkpoint.json, result.json, fitness.png). A run interrupted
+// at any point and resumed from its folder ends with the same files as one that
+// was never interrupted, and no result depends on the number of threads.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "evodyn/config/config.hpp"
+#include "evodyn/eval/task.hpp"
+#include "evodyn/ga/genetic_algorithm.hpp"
+
+namespace evodyn {
+
+struct RunProgress {
+  const GenerationStats& stats;
+  std::int64_t total_trials;
+  std::int64_t session_trials;  // evaluations made since this process started or resumed the run
+  double session_seconds;
+};
+
+struct RunOptions {
+  std::optional<int> threads;  // unset: the config's run.threads
+  // > 0: stop after this many generations of this session, resumably (time-sliced jobs).
+  std::int64_t pause_after_generations = 0;
+  std::function<void(const RunProgress&)> progress;
+  std::function<void(const std::string&)> warn;  // non-fatal problems (e.g. a figure that could not be drawn)
+};
+
+struct RunSummary {
+  std::filesystem::path dir;
+  bool finished = false;          // false: paused, resume to continue
+  bool was_already_finished = false;
+  std::string stop_reason;
+  std::int64_t generations = 0;
+  std::int64_t trials = 0;
+  double seconds = 0.0;
+  double selected_fitness = 0.0;  // the single noisy draw that made the best genome the best
+  std::int64_t chosen_rank = 0;   // rank of best.json among the saved structures (0 = best single draw)
+  std::optional<double> rescored_mean, rescored_std;
+  std::int64_t rescore_draws = 0;
+};
+
+// Starts a run in `dir` (created if missing; must not already hold a run); `catalog` holds the
+// config's task kind.
+RunSummary start_run(const Config& config, const std::filesystem::path& dir, TaskCatalog catalog,
+                     const RunOptions& options);
+// Continues the run in `dir` from its checkpoint; a finished run is reported as it ended.
+RunSummary resume_run(const std::filesystem::path& dir, TaskCatalog catalog, const RunOptions& options);
+
+// Salt of the re-scoring seeds: stream_seed(run.seed ^ kRescoreSalt, 0, k) never meets an evolution seed's stream.
+inline constexpr std::uint64_t kRescoreSalt = 0x5245'5343'4f52'4531ULL;
+// Salt of the draws that choose best.json among the final candidates: apart from the
+// reporting draws, so the reported re-score is not flattered by the choice.
+inline constexpr std::uint64_t kSelectSalt = 0x5345'4c45'4354'3031ULL;
+
+}  // namespace evodyn

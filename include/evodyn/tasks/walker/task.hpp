@@ -1,0 +1,132 @@
+#pragma once
+// The locomotion tasks of section 5: "leg" (one leg, 40 parameters) and "walker"
+// (a leg controller on every leg plus couplings: 50 parameters, or 10 when a fixed
+// evolved leg controller is given). Error = mean over trials of
+// (distance at the body's maximum speed - distance travelled)^2, from random leg
+// angles and neuron states; the sensor condition decides whether the leg-angle
+// input is on, forced to zero (central pattern generator), or both (mixed).
+#include <cmath>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "evodyn/ctrnn/ctrnn.hpp"
+#include "evodyn/eval/task.hpp"
+#include "evodyn/tasks/walker/body.hpp"
+#include "evodyn/tasks/walker/controller.hpp"
+
+namespace evodyn {
+
+enum class SensorCondition { On, Off, Mixed };
+
+// The task.* keys of a locomotion experiment (their defaults live in the schema).
+struct WalkerSettings {
+  std::string model;
+  SensorCondition sensors{};
+  int trials{};
+  double duration{};
+  double timestep{};              // 0: the model's
+  double start_angle_fraction{};  // start angles uniform in this fraction of the hip range
+  Interval state_range{};         // initial neuron states
+  std::string leg_controller;     // walker only: fixed evolved leg controller (best.json)
+
+  static WalkerSettings from_config(const Config& config);
+};
+
+// Where a trial starts: one hip angle per leg (radians) and one state per neuron.
+struct WalkStart {
+  std::vector<double> angles;
+  std::vector<double> states;
+};
+
+// What every episode of a locomotion experiment shares: the compiled body (never written: each
+// episode's InsectBody takes a private copy), its leg layout, the settings and a modular
+// walker's fixed leg controller.
+class WalkerModel final : public TaskModel {
+ public:
+  // coupled: the "walker" architecture (couplings between legs); else the "leg" one.
+  WalkerModel(const Config& config, bool coupled);
+
+  const std::vector<ParamSpec>& parameters() const override { return specs_; }
+  double worst_error() const override;
+  std::string fingerprint() const override;  // the body and any fixed leg controller
+  std::unique_ptr<Episode> start_episode() const override;
+
+  const WalkerSettings& settings() const { return settings_; }
+  bool coupled() const { return coupled_; }
+  const mjModel* body_model() const { return model_.get(); }
+  const InsectLayout& layout() const { return layout_; }
+  int neurons() const { return kLegNeurons * static_cast<int>(layout_.legs.size()); }
+  double max_speed() const { return max_speed_; }
+  double foot_down_threshold() const { return foot_down_threshold_; }
+  // Modular walkers: the evolved leg controller copied to every leg (empty otherwise).
+  const std::vector<double>& fixed_leg_params() const { return fixed_leg_params_; }
+
+  WalkStart draw_start(Rng& rng) const;
+  double error_of(double distance, double duration) const;
+
+ private:
+  WalkerSettings settings_;
+  bool coupled_;
+  std::vector<double> fixed_leg_params_;
+  std::vector<ParamSpec> specs_;
+  SharedModel model_;
+  InsectLayout layout_;
+  double max_speed_;
+  double foot_down_threshold_;
+};
+
+class WalkerEpisode final : public Episode {
+ public:
+  explicit WalkerEpisode(const WalkerModel& model);
+
+  double evaluate(std::span<const double> params, Rng& rng) override;
+  // Trial numbering: start k with sensors as evolved; under "mixed", 2k with and 2k+1 without.
+  void play(std::span<const double> params, Rng& rng, int trial, StepObserver& observer) override;
+
+  const WalkerModel& model() const { return model_; }
+  InsectBody& body() { return body_; }
+  const Ctrnn& network() const { return net_; }
+
+  // Builds the network from a genome's parameters.
+  void configure(std::span<const double> params);
+  // Runs one trial of the configured network; on_step() is called after the start and
+  // after every step. Returns the forward distance travelled.
+  template <class OnStep>
+  double run(const WalkStart& start, bool sensors, double duration, OnStep&& on_step);
+  double run(const WalkStart& start, bool sensors, double duration) {
+    return run(start, sensors, duration, [] {});
+  }
+
+ private:
+  const WalkerModel& model_;
+  std::vector<double> leg_params_;
+  InsectBody body_;
+  Ctrnn net_;
+  LocomotionDriver driver_;
+  WalkStart start_;
+};
+
+template <class OnStep>
+double WalkerEpisode::run(const WalkStart& start, bool sensors, double duration, OnStep&& on_step) {
+  body_.reset(start.angles);
+  for (int i = 0; i < net_.size(); ++i) net_.set_state(i, start.states[i]);
+  driver_.set_sensors(sensors);
+  driver_.apply_outputs();
+  const double x0 = body_.body_x();
+  on_step();
+  const long steps = std::lround(duration / body_.dt());
+  for (long k = 0; k < steps; ++k) {
+    driver_.step();
+    on_step();
+  }
+  return body_.body_x() - x0;
+}
+
+// The "leg" and "walker" task kinds.
+TaskKind leg_task_kind();
+TaskKind walker_task_kind();
+// The model of a "leg" or "walker" experiment.
+std::shared_ptr<const WalkerModel> load_walker_model(const Config& config);
+
+}  // namespace evodyn

@@ -1,0 +1,125 @@
+// `evodyn replay` for chemotaxis: trajectory.csv (one row per step, a trial column),
+// summary.json, and figures: trajectories.png (Fig. 1: arena, patch, paths, start markers)
+// and neurons.png (every neuron's output over the first trial).
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "evodyn/io/atomic_file.hpp"
+#include "evodyn/base/number_format.hpp"
+#include "evodyn/io/plot.hpp"
+#include "evodyn/replay/replay.hpp"
+#include "evodyn/tasks/chemotaxis/trace.hpp"
+
+namespace evodyn {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+std::string csv_header(const ChemotaxisLayout& layout) {
+  std::string h = "trial,time,x,y,heading,distance";
+  for (const auto& site : layout.sensor_sites) h += ",intensity_" + site;
+  for (const auto& n : layout.neuron_names) h += ",state_" + n;
+  for (const auto& n : layout.neuron_names) h += ",output_" + n;
+  return h + "\n";
+}
+
+void append_rows(std::ostringstream& csv, std::size_t trial, const ChemotaxisTrace& t) {
+  for (std::size_t i = 0; i < t.time.size(); ++i) {
+    csv << trial << ',' << format_shortest(t.time[i]) << ',' << format_shortest(t.x[i]) << ','
+        << format_shortest(t.y[i]) << ',' << format_shortest(t.heading[i]) << ',' << format_shortest(t.distance[i]);
+    for (double v : t.intensity[i]) csv << ',' << format_shortest(v);
+    for (double v : t.state[i]) csv << ',' << format_shortest(v);
+    for (double v : t.output[i]) csv << ',' << format_shortest(v);
+    csv << '\n';
+  }
+}
+
+Figure trajectory_figure(const ChemotaxisArena& arena, const std::vector<ChemotaxisStart>& starts,
+                         const std::vector<ChemotaxisTrace>& traces, const std::string& title) {
+  Figure f;
+  f.title = title;
+  f.xlabel = "x (px)";
+  f.ylabel = "y (px)";
+  f.width = f.height = 800;
+  f.equal_axes = true;
+  const double h = arena.half_width, margin = 0.03 * h;
+  f.xrange = {{-h - margin, h + margin}};
+  f.yrange = {{-h - margin, h + margin}};
+  f.series.push_back({"", {-h, h, h, -h, -h}, {-h, -h, h, h, -h}, "lines", "#555555", 2.0});
+  f.circles.push_back({arena.patch_x, arena.patch_y, arena.patch_radius, "#2ca02c", true});
+  for (const auto& t : traces) f.series.push_back({"", t.x, t.y, "lines", "#1f3f9f", 1.0});
+  Series marks{"start", {}, {}, "points", "#d62728", 1.5};
+  for (const auto& s : starts) {
+    marks.x.push_back(s.x);
+    marks.y.push_back(s.y);
+  }
+  f.series.push_back(marks);
+  return f;
+}
+
+std::vector<Figure> neuron_panels(const ChemotaxisLayout& layout, const ChemotaxisTrace& t) {
+  std::vector<Figure> panels;
+  for (std::size_t n = 0; n < layout.neuron_names.size(); ++n) {
+    Figure f;
+    f.ylabel = layout.neuron_names[n];
+    f.yrange = {{0.0, 1.0}};
+    Series s{"", t.time, {}, "lines", "#1f77b4", 1.2};
+    for (const auto& o : t.output) s.y.push_back(o[n]);
+    f.series.push_back(std::move(s));
+    panels.push_back(std::move(f));
+  }
+  panels.back().xlabel = "time";
+  return panels;
+}
+
+}  // namespace
+
+void replay_chemotaxis(const GenomeRecord& genome, const ReplayOptions& options) {
+  Config config = genome.config;
+  if (options.lesion_sensors) config.set("task.sensor_gain", 0.0);
+  const ChemotaxisModel model(config);
+  ChemotaxisEpisode episode(model);
+  episode.agent().set_parameters(genome.parameters);
+  const int steps = options.duration > 0 ? model.steps_for(options.duration) : model.steps();
+  const auto starts = play_starts(model, options.starts, options.random_starts, options.seed);
+  const double radius = config.get_double("task.success_radius");
+
+  std::ostringstream csv;
+  csv << csv_header(model.layout());
+  std::vector<ChemotaxisTrace> traces;
+  nlohmann::json trials = nlohmann::json::array();
+  double squared = 0.0;
+  int within = 0;
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    Rng rng = play_rng(options.seed, k);
+    traces.push_back(trace_chemotaxis_trial(episode, starts[k], rng, steps));
+    const double d = traces.back().distance.back();
+    append_rows(csv, k, traces.back());
+    trials.push_back({{"start", {starts[k].x, starts[k].y, starts[k].heading / kDegree}},
+                      {"final_distance", d},
+                      {"within_radius", d <= radius}});
+    squared += d * d;
+    within += d <= radius;
+  }
+  const double n = static_cast<double>(starts.size());
+  nlohmann::json summary;
+  summary["trials"] = trials;
+  summary["duration"] = steps * model.dt();
+  summary["success_radius"] = radius;
+  summary["success_fraction"] = within / n;
+  summary["mean_squared_distance"] = squared / n;
+  summary["heading_unit"] = "degrees";
+  write_file_atomically(options.out / "trajectory.csv", csv.str());
+  write_file_atomically(options.out / "summary.json", summary.dump(2) + "\n");
+  if (!gnuplot_available()) {
+    if (options.warn) options.warn("gnuplot not found, figures skipped");
+    return;
+  }
+  std::ostringstream title;
+  title << "Chemotaxis: " << starts.size() << " starts, " << within << " end within " << radius << " px";
+  save_png(options.out / "trajectories.png", trajectory_figure(model.arena(), starts, traces, title.str()));
+  save_png(options.out / "neurons.png", neuron_panels(model.layout(), traces.front()), 900, 900);
+}
+
+}  // namespace evodyn

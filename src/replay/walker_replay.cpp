@@ -1,0 +1,110 @@
+// `evodyn replay` for the leg and walker tasks: per start, trace_<k>.csv (one row per
+// step: time, body position and velocity, stability, leg angles, foot states, neuron
+// outputs), the forward velocity (Fig. 11), the first leg's neuron outputs (Fig. 12),
+// the gait diagram (Fig. 13), and summary.json with each walk's gait analysis.
+// A start given with --start is the legs' angle as a fraction of their range
+// (-0.95: 95% of full backward, as in Figs. 11-12), one value or one per leg.
+#include <sstream>
+
+#include "evodyn/analysis/gait.hpp"
+#include "evodyn/io/atomic_file.hpp"
+#include "evodyn/base/number_format.hpp"
+#include "evodyn/io/plot.hpp"
+#include "evodyn/replay/replay.hpp"
+#include "evodyn/tasks/walker/task.hpp"
+
+namespace evodyn {
+namespace {
+
+std::string trace_csv(const WalkTrace& walk) {
+  const GaitTrace& g = walk.gait;
+  std::ostringstream csv;
+  csv << "time,body_x,body_velocity,stable";
+  for (const auto& leg : g.legs) csv << ",angle_" << leg;
+  for (const auto& leg : g.legs) csv << ",foot_down_" << leg;
+  for (const auto& name : walk.neuron_names) csv << ",out_" << name;
+  csv << "\n";
+  for (std::size_t s = 0; s < g.time.size(); ++s) {
+    csv << format_shortest(g.time[s]) << ',' << format_shortest(g.body_x[s]) << ','
+        << format_shortest(g.body_velocity[s]) << ',' << int(g.stable[s]);
+    for (double a : g.leg_angle[s]) csv << ',' << format_shortest(a);
+    for (auto down : g.foot_down[s]) csv << ',' << int(down);
+    for (double o : walk.outputs[s]) csv << ',' << format_shortest(o);
+    csv << "\n";
+  }
+  return csv.str();
+}
+
+std::string condition(const WalkTrace& walk) { return walk.sensors ? "with sensors" : "without sensors"; }
+
+Figure velocity_figure(const WalkTrace& walk) {
+  Figure f;
+  f.title = "Forward velocity (" + condition(walk) + ")";
+  f.xlabel = "time";
+  f.ylabel = "velocity";
+  f.series.push_back({"", walk.gait.time, walk.gait.body_velocity, "lines", "#1f77b4", 1.5});
+  return f;
+}
+
+std::vector<Figure> neuron_panels(const WalkTrace& walk) {
+  std::vector<Figure> panels;
+  for (int n = 0; n < kLegNeurons; ++n) {
+    Figure f;
+    f.ylabel = walk.neuron_names[n];
+    f.yrange = {{0.0, 1.0}};
+    Series s{"", walk.gait.time, {}, "lines", "#1f77b4", 1.2};
+    for (const auto& out : walk.outputs) s.y.push_back(out[n]);
+    f.series.push_back(std::move(s));
+    panels.push_back(std::move(f));
+  }
+  panels.front().title = walk.gait.legs.front() + " leg controller (" + condition(walk) + ")";
+  panels.back().xlabel = "time";
+  return panels;
+}
+
+}  // namespace
+
+void replay_walker(const GenomeRecord& genome, const ReplayOptions& options) {
+  const auto model = load_walker_model(genome.config);
+  const int count = !options.starts.empty() ? static_cast<int>(options.starts.size())
+                                            : std::max(1, options.random_starts);
+  nlohmann::json walks = nlohmann::json::array();
+  std::vector<WalkTrace> recordings;
+  for (int k = 0; k < count; ++k) {
+    Rng rng(stream_seed(options.seed, 0, static_cast<std::uint64_t>(k)));
+    std::span<const double> fractions;
+    if (!options.starts.empty()) fractions = options.starts[k];
+    WalkTrace walk = trace_walk(*model, genome.parameters, rng, options.lesion_sensors, options.duration, fractions);
+    const std::string name = "trace_" + std::to_string(k) + ".csv";
+    write_file_atomically(options.out / name, trace_csv(walk));
+    const double duration = walk.gait.time.back();
+    const GaitSummary gait = analyze_gait(walk.gait, GaitOptions{.transient = 0.25 * duration});
+    walks.push_back({{"trace", name},
+                     {"sensors", walk.sensors},
+                     {"start_angles", walk.gait.leg_angle.front()},
+                     {"distance", walk.distance},
+                     {"duration", duration},
+                     {"gait", gait_to_json(gait)}});
+    recordings.push_back(std::move(walk));
+  }
+  nlohmann::json summary;
+  summary["task"] = genome.config.task_name();
+  summary["model"] = genome.config.get_string("task.model");
+  summary["lesion"] = options.lesion_sensors;
+  summary["seed"] = options.seed;
+  summary["walks"] = walks;
+  write_file_atomically(options.out / "summary.json", summary.dump(2) + "\n");
+  if (!gnuplot_available()) {
+    if (options.warn) options.warn("gnuplot not found, figures skipped");
+    return;
+  }
+  for (int k = 0; k < count; ++k) {
+    const WalkTrace& walk = recordings[k];
+    const std::string suffix = "_" + std::to_string(k) + ".png";
+    save_png(options.out / ("velocity" + suffix), velocity_figure(walk));
+    save_png(options.out / ("neurons" + suffix), neuron_panels(walk), 900, 900);
+    save_gait_diagram(walk.gait, options.out / ("gait" + suffix), "Gait (" + condition(walk) + ")");
+  }
+}
+
+}  // namespace evodyn

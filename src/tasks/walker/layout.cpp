@@ -1,0 +1,137 @@
+// Reading an insect body from the names of its parts, so an edited MJCF (other leg
+// counts, hips, masses, ranges) runs without a code change.
+#include <algorithm>
+#include <cctype>
+#include <map>
+
+#include "evodyn/base/error.hpp"
+#include "evodyn/tasks/walker/body.hpp"
+
+namespace evodyn {
+namespace {
+
+class NameFinder {
+ public:
+  NameFinder(const mjModel* m, const std::string& source) : m_(m), source_(source) {}
+
+  int require(mjtObj type, const std::string& name, const char* what) const {
+    const int id = mj_name2id(m_, type, name.c_str());
+    if (id < 0) throw Error(source_ + ": missing " + what + " '" + name + "' (see the naming convention in mjcf/insect.xml)");
+    return id;
+  }
+  void check(bool ok, const std::string& name, const std::string& problem) const {
+    if (!ok) throw Error(source_ + ": " + name + ": " + problem);
+  }
+
+ private:
+  const mjModel* m_;
+  const std::string& source_;
+};
+
+// "L2" -> ('L', 2); anything else is not a leg label.
+bool parse_label(const std::string& label, char& side, int& segment) {
+  if (label.size() < 2 || (label[0] != 'L' && label[0] != 'R')) return false;
+  if (!std::all_of(label.begin() + 1, label.end(), [](unsigned char c) { return std::isdigit(c); })) return false;
+  side = label[0];
+  segment = std::stoi(label.substr(1));
+  return true;
+}
+
+LegLayout read_leg(const mjModel* m, const NameFinder& find, const std::string& label, char side, int segment,
+                   int torso) {
+  LegLayout leg;
+  leg.label = label;
+  leg.side = side;
+  leg.segment = segment;
+  const int leg_body = find.require(mjOBJ_BODY, "leg_" + label, "body");
+  find.check(m->body_parentid[leg_body] == torso, "leg_" + label, "must be a child of body 'torso'");
+  leg.foot_body = find.require(mjOBJ_BODY, "foot_" + label, "body");
+  find.check(m->body_parentid[leg.foot_body] == leg_body, "foot_" + label, "must be a child of body 'leg_" + label + "'");
+  leg.foot_site = find.require(mjOBJ_SITE, "foot_" + label, "site");
+  leg.foot_geom = find.require(mjOBJ_GEOM, "foot_" + label, "geom");
+
+  leg.hip_joint = find.require(mjOBJ_JOINT, "hip_" + label, "joint");
+  find.check(m->jnt_type[leg.hip_joint] == mjJNT_HINGE && m->jnt_bodyid[leg.hip_joint] == leg_body,
+             "hip_" + label, "must be a hinge joint of body 'leg_" + label + "'");
+  find.check(m->jnt_limited[leg.hip_joint] != 0, "hip_" + label, "must have a limited range");
+  leg.hip_qpos = m->jnt_qposadr[leg.hip_joint];
+  leg.hip_dof = m->jnt_dofadr[leg.hip_joint];
+  leg.angle_min = m->jnt_range[2 * leg.hip_joint];
+  leg.angle_max = m->jnt_range[2 * leg.hip_joint + 1];
+
+  const int stretch = find.require(mjOBJ_JOINT, "stretch_" + label, "joint");
+  find.check(m->jnt_type[stretch] == mjJNT_SLIDE && m->jnt_bodyid[stretch] == leg.foot_body,
+             "stretch_" + label, "must be a slide joint of body 'foot_" + label + "'");
+  leg.stretch_qpos = m->jnt_qposadr[stretch];
+  leg.stretch_dof = m->jnt_dofadr[stretch];
+
+  leg.actuator = find.require(mjOBJ_ACTUATOR, "swing_" + label, "actuator");
+  find.check(m->actuator_trntype[leg.actuator] == mjTRN_JOINT && m->actuator_trnid[2 * leg.actuator] == leg.hip_joint,
+             "swing_" + label, "must act on joint 'hip_" + label + "'");
+
+  const int sensor = find.require(mjOBJ_SENSOR, "angle_" + label, "sensor");
+  find.check(m->sensor_type[sensor] == mjSENS_JOINTPOS && m->sensor_objid[sensor] == leg.hip_joint,
+             "angle_" + label, "must be a jointpos sensor of joint 'hip_" + label + "'");
+  leg.angle_qpos = m->jnt_qposadr[m->sensor_objid[sensor]];
+
+  leg.pin = find.require(mjOBJ_EQUALITY, "pin_" + label, "equality");
+  find.check(m->eq_type[leg.pin] == mjEQ_CONNECT && m->eq_obj1id[leg.pin] == leg.foot_body && m->eq_obj2id[leg.pin] == 0,
+             "pin_" + label, "must be a connect constraint between body 'foot_" + label + "' and the world");
+  return leg;
+}
+
+}  // namespace
+
+InsectLayout InsectLayout::from_model(const mjModel* m, const std::string& source) {
+  const NameFinder find(m, source);
+  InsectLayout layout;
+  layout.torso_body = find.require(mjOBJ_BODY, "torso", "body");
+  const int forward = find.require(mjOBJ_JOINT, "torso_x", "joint");
+  find.check(m->jnt_type[forward] == mjJNT_SLIDE && m->jnt_bodyid[forward] == layout.torso_body, "torso_x",
+             "must be a slide joint of body 'torso'");
+  layout.forward_qpos = m->jnt_qposadr[forward];
+  layout.forward_dof = m->jnt_dofadr[forward];
+  for (const char* name : {"torso_x", "torso_y", "torso_yaw"}) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, name);
+    if (j < 0) continue;
+    find.check(m->jnt_bodyid[j] == layout.torso_body && m->jnt_type[j] != mjJNT_FREE && m->jnt_type[j] != mjJNT_BALL,
+               name, "must be a slide or hinge joint of body 'torso'");
+    layout.torso_qpos.push_back(m->jnt_qposadr[j]);
+    layout.torso_dof.push_back(m->jnt_dofadr[j]);
+  }
+
+  // Legs are the bodies named leg_<side><segment>; sorted left front-to-back, then right.
+  std::map<std::pair<char, int>, std::string> labels;
+  for (int b = 0; b < m->nbody; ++b) {
+    const char* name = mj_id2name(m, mjOBJ_BODY, b);
+    if (!name || std::string(name).rfind("leg_", 0) != 0) continue;
+    char side;
+    int segment;
+    const std::string label = std::string(name).substr(4);
+    find.check(parse_label(label, side, segment), name, "leg bodies are named leg_<L|R><segment>, e.g. leg_L1");
+    find.check(labels.emplace(std::pair{side, segment}, label).second, name, "two legs share this side and segment");
+  }
+  find.check(!labels.empty(), "torso", "the body has no legs (bodies named leg_L1, leg_R1, ...)");
+  for (const auto& [key, label] : labels)
+    layout.legs.push_back(read_leg(m, find, label, key.first, key.second, layout.torso_body));
+
+  const int n = static_cast<int>(layout.legs.size());
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      const LegLayout& la = layout.legs[a];
+      const LegLayout& lb = layout.legs[b];
+      if (la.side != lb.side && la.segment == lb.segment) layout.crossbody.emplace_back(a, b);
+      // Legs of one side are sorted by segment, so adjacent means consecutive indices.
+      if (la.side == lb.side && b == a + 1) layout.intersegmental.emplace_back(a, b);
+    }
+  }
+  return layout;
+}
+
+std::vector<std::string> InsectLayout::labels() const {
+  std::vector<std::string> out;
+  for (const auto& leg : legs) out.push_back(leg.label);
+  return out;
+}
+
+}  // namespace evodyn

@@ -1,0 +1,197 @@
+#include "evodyn/tasks/walker/task.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "evodyn/base/read_file.hpp"
+
+namespace evodyn {
+namespace {
+
+SensorCondition parse_sensors(const std::string& text) {
+  if (text == "off") return SensorCondition::Off;
+  if (text == "mixed") return SensorCondition::Mixed;
+  return SensorCondition::On;
+}
+
+void declare_keys(Schema& s, const char* model, bool coupled) {
+  using T = ValueType;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  s.add({"task.model", T::String, std::string(model), "MJCF body (naming convention at the top of mjcf/insect.xml)"});
+  s.add({"task.sensors", T::String, std::string("on"),
+         "Leg-angle sensor: on (reflexive), off (central pattern generator: input forced to zero), "
+         "mixed (error averaged with and without)", -inf, inf, {"on", "off", "mixed"}});
+  s.add({"task.trials", T::Int, std::int64_t{1}, "Random starts (leg angles, neuron states) per evaluation", 1, 1000});
+  s.add({"task.duration", T::Double, 220.0, "Time units per trial (the fitness's fixed time)", 0.1, 1e6});
+  s.add({"task.timestep", T::Double, 0.0, "Time units per step, for body and network (0: the model's option timestep)", 0, 1});
+  s.add({"task.start_angle_fraction", T::Double, 1.0, "Start leg angles uniform in this fraction of the hip range", 0, 1});
+  s.add({"task.neuron_state_range", T::DoubleList, std::vector<double>{-1.0, 1.0}, "Initial neuron states uniform in [lo, hi]"});
+  if (coupled)
+    s.add({"task.leg_controller", T::String, std::string(),
+           "Modular evolution: a 'leg' genome file (best.json) copied to every leg; only the 10 couplings evolve"});
+}
+
+// The evolved parameters of a "leg" genome file, checked against the leg architecture.
+std::vector<double> read_leg_controller(const std::string& path) {
+  const std::string key = "task.leg_controller: ";
+  const std::string not_a_leg = key + path + ": must be a genome of the 'leg' task (" +
+                                std::to_string(leg_controller_parameters().size()) + " parameters)";
+  nlohmann::json genome;
+  try {
+    genome = nlohmann::json::parse(read_file(path));
+  } catch (const Error& e) {
+    throw Error(key + e.what());
+  } catch (const nlohmann::json::parse_error& e) {
+    throw Error(key + path + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
+  }
+  try {
+    const auto parameters = genome.at("parameters").get<std::vector<double>>();
+    if (genome.at("config").at("task.name").get<std::string>() != "leg" ||
+        parameters.size() != leg_controller_parameters().size())
+      throw Error(not_a_leg);
+    return parameters;
+  } catch (const nlohmann::json::exception&) {
+    throw Error(not_a_leg);
+  }
+}
+
+std::vector<ParamSpec> locomotion_parameters(const Config& config, bool coupled) {
+  std::vector<ParamSpec> specs;
+  const bool modular = config.schema().find("task.leg_controller") && !config.get_string("task.leg_controller").empty();
+  if (!modular) specs = leg_controller_parameters();
+  if (coupled) {
+    const auto coupling = coupling_parameters();
+    specs.insert(specs.end(), coupling.begin(), coupling.end());
+  }
+  return specs;
+}
+
+}  // namespace
+
+WalkerSettings WalkerSettings::from_config(const Config& config) {
+  WalkerSettings s;
+  s.model = config.get_string("task.model");
+  s.sensors = parse_sensors(config.get_string("task.sensors"));
+  s.trials = static_cast<int>(config.get_int("task.trials"));
+  s.duration = config.get_double("task.duration");
+  s.timestep = config.get_double("task.timestep");
+  s.start_angle_fraction = config.get_double("task.start_angle_fraction");
+  const auto& range = config.get_list("task.neuron_state_range");
+  if (range.size() != 2 || !(range[0] <= range[1]))
+    throw Error(config.source() + ": task.neuron_state_range: must be [lo, hi] with lo <= hi");
+  s.state_range = {range[0], range[1]};
+  if (config.schema().find("task.leg_controller")) s.leg_controller = config.get_string("task.leg_controller");
+  return s;
+}
+
+WalkerModel::WalkerModel(const Config& config, bool coupled)
+    : settings_(WalkerSettings::from_config(config)),
+      coupled_(coupled),
+      specs_(locomotion_parameters(config, coupled)),
+      model_(shared_model(settings_.model)),
+      layout_(InsectLayout::from_model(model_.get(), settings_.model)),
+      max_speed_(custom_numeric(model_.get(), "max_speed", 6.0)),
+      foot_down_threshold_(custom_numeric(model_.get(), "foot_down_threshold", 0.5)) {
+  if (!settings_.leg_controller.empty()) fixed_leg_params_ = read_leg_controller(settings_.leg_controller);
+}
+
+std::unique_ptr<Episode> WalkerModel::start_episode() const { return std::make_unique<WalkerEpisode>(*this); }
+
+WalkStart WalkerModel::draw_start(Rng& rng) const {
+  WalkStart start;
+  const double f = settings_.start_angle_fraction;
+  for (const auto& leg : layout_.legs) start.angles.push_back(rng.uniform(f * leg.angle_min, f * leg.angle_max));
+  for (int i = 0; i < neurons(); ++i) start.states.push_back(rng.uniform(settings_.state_range.lo, settings_.state_range.hi));
+  return start;
+}
+
+double WalkerModel::error_of(double distance, double duration) const {
+  const double shortfall = max_speed_ * duration - distance;
+  return shortfall * shortfall;
+}
+
+double WalkerModel::worst_error() const { return error_of(-max_speed_ * settings_.duration, settings_.duration); }
+
+std::string WalkerModel::fingerprint() const {
+  Fingerprint f;
+  add_model(f, model_.get());
+  return f.add(fixed_leg_params_).hex();
+}
+
+WalkerEpisode::WalkerEpisode(const WalkerModel& model)
+    : model_(model),
+      leg_params_(kLegControllerParams, 0.0),
+      body_(model.body_model(), model.layout(), model.settings().timestep),
+      driver_(body_, net_, model.foot_down_threshold()) {
+  start_.angles.resize(body_.leg_count());
+  start_.states.resize(static_cast<std::size_t>(model.neurons()));
+  net_.resize(model.neurons());
+}
+
+void WalkerEpisode::configure(std::span<const double> params) {
+  if (params.size() != model_.parameters().size())
+    throw Error("walker task: got " + std::to_string(params.size()) + " parameters, the architecture needs " +
+                std::to_string(model_.parameters().size()));
+  std::span<const double> coupling;
+  if (model_.fixed_leg_params().empty()) {
+    std::copy_n(params.begin(), kLegControllerParams, leg_params_.begin());
+    if (model_.coupled()) coupling = params.subspan(kLegControllerParams);
+  } else {
+    leg_params_ = model_.fixed_leg_params();
+    coupling = params;
+  }
+  build_locomotion_network(net_, body_.layout(), leg_params_, coupling);
+  driver_.set_sensor_weights(sensor_weights(leg_params_));
+}
+
+double WalkerEpisode::evaluate(std::span<const double> params, Rng& rng) {
+  configure(params);
+  const WalkerSettings& settings = model_.settings();
+  double total = 0.0;
+  int runs = 0;
+  for (int trial = 0; trial < settings.trials; ++trial) {
+    start_ = model_.draw_start(rng);
+    // Mixed: the same start is walked with and without the sensor.
+    if (settings.sensors != SensorCondition::Off) {
+      total += model_.error_of(run(start_, true, settings.duration), settings.duration);
+      ++runs;
+    }
+    if (settings.sensors != SensorCondition::On) {
+      total += model_.error_of(run(start_, false, settings.duration), settings.duration);
+      ++runs;
+    }
+  }
+  return total / runs;
+}
+
+void WalkerEpisode::play(std::span<const double> params, Rng& rng, int trial, StepObserver& observer) {
+  configure(params);
+  const WalkerSettings& settings = model_.settings();
+  const bool mixed = settings.sensors == SensorCondition::Mixed;
+  const int start_index = mixed ? trial / 2 : trial;
+  for (int k = 0; k <= start_index; ++k) start_ = model_.draw_start(rng);
+  const bool sensors = mixed ? trial % 2 == 0 : settings.sensors == SensorCondition::On;
+  run(start_, sensors, settings.duration, [&] { observer.on_step(body_.model(), body_.data(), body_.time()); });
+}
+
+TaskKind leg_task_kind() {
+  return TaskKind{"leg", "One-legged insect stepping (section 5.2): 5-neuron leg controller, 40 parameters",
+                  [](Schema& s) { declare_keys(s, "leg.xml", false); },
+                  [](const Config& config) { return locomotion_parameters(config, false); },
+                  [](const Config& config) -> TaskModelPtr { return std::make_shared<WalkerModel>(config, false); }};
+}
+
+TaskKind walker_task_kind() {
+  return TaskKind{"walker", "Six-legged walking (section 5.3): coupled leg controllers, 50 parameters (10 when modular)",
+                  [](Schema& s) { declare_keys(s, "insect.xml", true); },
+                  [](const Config& config) { return locomotion_parameters(config, true); },
+                  [](const Config& config) -> TaskModelPtr { return std::make_shared<WalkerModel>(config, true); }};
+}
+
+std::shared_ptr<const WalkerModel> load_walker_model(const Config& config) {
+  const std::string& name = config.task_name();
+  if (name != "leg" && name != "walker")
+    throw Error(config.source() + ": task.name: '" + name + "' is not a locomotion task (leg or walker)");
+  return std::make_shared<WalkerModel>(config, name == "walker");
+}
+
+}  // namespace evodyn
