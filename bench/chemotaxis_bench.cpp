@@ -40,9 +40,9 @@ BENCHMARK(BM_RawMjStepWithDisplayGeoms);
 
 void BM_RawMjStepPlusCtrnn(benchmark::State& state) {
   const Config config = evodyn::experiment_defaults("chemotaxis", evodyn::shipped_task_kinds());
-  const ChemotaxisModel model(config);
   Ctrnn net;
-  build_chemotaxis_network(ChemotaxisArchitecture::Bilateral6, random_parameters(config, model), net);
+  build_chemotaxis_network(ChemotaxisArchitecture::Bilateral6, random_parameters(config, ChemotaxisModel(config)),
+                           net);
   const ModelPtr model = load_simulation_model("chemotaxis.xml");
   const DataPtr data = make_data(model.get());
   for (auto _ : state) {

@@ -4,12 +4,12 @@
 #include <filesystem>
 #include <unistd.h>
 
-#include "support/experiments.hpp"
 #include "evodyn/base/read_file.hpp"
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/body/insect_generator.hpp"
 #include "evodyn/sim/mujoco_model.hpp"
 #include "evodyn/eval/task.hpp"
+#include "support/experiments.hpp"
 
 namespace evodyn {
 namespace {
@@ -33,14 +33,14 @@ class BodyGenerator : public ::testing::Test {
     return path;
   }
 
-  static std::unique_ptr<Task> walker_on(const fs::path& model) {
+  static std::unique_ptr<testing::TestTask> walker_on(const fs::path& model) {
     Config config = evodyn::testing::defaults("walker");
     config.set("task.model", model.string());
     return evodyn::testing::make_task(config);
   }
 
-  // Fitness of a random genome (drawn from `seed`) with the evaluation's draws from the same seed.
-  static double fitness(Task& task, std::uint64_t seed) {
+  // Error of a random genome (drawn from `seed`) with the evaluation's draws from the same seed.
+  static double error_of(testing::TestTask& task, std::uint64_t seed) {
     Rng rng(seed);
     std::vector<double> params;
     for (const auto& spec : task.parameters()) {
@@ -66,7 +66,7 @@ TEST_F(BodyGenerator, FourAndEightLeggedBodiesEvolveWithFiftyParameters) {
     const auto task = walker_on(path);
     EXPECT_EQ(task->parameters().size(), 50u) << per_side;
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-      const double f = fitness(*task, seed);
+      const double f = error_of(*task, seed);
       EXPECT_TRUE(std::isfinite(f)) << per_side << " legs per side, seed " << seed;
       EXPECT_LE(f, task->worst_error());
     }
@@ -102,9 +102,9 @@ TEST_F(BodyGenerator, LongerLegsReachFurtherAndStillEvaluate) {
   const auto shipped = walker_on(kShipped);
   int differing = 0;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const double f = fitness(*task, seed);
+    const double f = error_of(*task, seed);
     EXPECT_TRUE(std::isfinite(f));
-    differing += f != fitness(*shipped, seed);
+    differing += f != error_of(*shipped, seed);
   }
   EXPECT_GT(differing, 0) << "the leg length had no effect on any walk";
 }
@@ -117,9 +117,9 @@ TEST_F(BodyGenerator, ShippedValuesRegenerateTheShippedInsect) {
   const auto unvaried = walker_on(write("unvaried.xml", {}));
   const auto shipped = walker_on(kShipped);
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    const double expected = fitness(*shipped, seed);
-    EXPECT_EQ(fitness(*regenerated, seed), expected) << seed;
-    EXPECT_EQ(fitness(*unvaried, seed), expected) << seed;
+    const double expected = error_of(*shipped, seed);
+    EXPECT_EQ(error_of(*regenerated, seed), expected) << seed;
+    EXPECT_EQ(error_of(*unvaried, seed), expected) << seed;
   }
 }
 

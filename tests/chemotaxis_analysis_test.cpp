@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "support/experiments.hpp"
 #include "evodyn/analysis/chemotaxis_behavior.hpp"
+#include "support/experiments.hpp"
 
 namespace evodyn {
 namespace {

@@ -8,12 +8,12 @@
 
 #include <unistd.h>
 
-#include "support/experiments.hpp"
 #include "evodyn/base/read_file.hpp"
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/io/plot.hpp"
 #include "evodyn/replay/replay.hpp"
 #include "evodyn/eval/task.hpp"
+#include "support/experiments.hpp"
 
 namespace evodyn {
 namespace {

@@ -7,8 +7,8 @@
 #include <numbers>
 #include <set>
 
-#include "support/experiments.hpp"
 #include "evodyn/tasks/chemotaxis/task.hpp"
+#include "support/experiments.hpp"
 
 namespace evodyn {
 namespace {

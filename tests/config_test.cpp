@@ -1,10 +1,10 @@
-#include "support/experiments.hpp"
 #include "evodyn/config/config.hpp"
 
 #include <gtest/gtest.h>
 
 #include "evodyn/config/config_toml.hpp"
 #include "evodyn/base/error.hpp"
+#include "support/experiments.hpp"
 #include "support/noisy_sphere_task.hpp"
 
 namespace evodyn {

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <vector>
 
-#include "support/experiments.hpp"
 #include "evodyn/base/error.hpp"
 #include "evodyn/eval/task.hpp"
 #include "evodyn/tasks/dejong.hpp"
+#include "support/experiments.hpp"
 
 namespace evodyn {
 namespace {
@@ -50,7 +50,7 @@ struct Case {
   double bound;
 };
 
-class DeJongConfig : public testing::TestWithParam<Case> {};
+class DeJongConfig : public ::testing::TestWithParam<Case> {};
 
 TEST_P(DeJongConfig, LoadsWithTheStandardDomainAndBitCount) {
   const Case c = GetParam();
@@ -82,7 +82,7 @@ TEST_P(DeJongConfig, RefusesAnotherDomain) {
 
 // De Jong's bit counts: 10, 12, 10, 8 and 17 bits per variable.
 INSTANTIATE_TEST_SUITE_P(Functions, DeJongConfig,
-                         testing::Values(Case{"dejong_f1", 3, 30, 5.12}, Case{"dejong_f2", 2, 24, 2.048},
+                         ::testing::Values(Case{"dejong_f1", 3, 30, 5.12}, Case{"dejong_f2", 2, 24, 2.048},
                                          Case{"dejong_f3", 5, 50, 5.12}, Case{"dejong_f4", 30, 240, 1.28},
                                          Case{"dejong_f5", 2, 34, 65.536}),
                          [](const auto& info) { return std::string(info.param.name); });

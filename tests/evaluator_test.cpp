@@ -1,11 +1,11 @@
 #include "evodyn/eval/evaluator.hpp"
+#include "support/experiments.hpp"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstring>
 
-#include "support/experiments.hpp"
 
 namespace evodyn {
 namespace {

@@ -1,4 +1,3 @@
-#include "support/experiments.hpp"
 #include "evodyn/base/read_file.hpp"
 #include "evodyn/run/evolution_run.hpp"
 
@@ -10,6 +9,7 @@
 
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/io/genome_file.hpp"
+#include "support/experiments.hpp"
 #include "support/noisy_sphere_task.hpp"
 
 namespace evodyn {
@@ -98,7 +98,7 @@ TEST_F(EvolutionRunTest, WritesEveryFileWithTheDocumentedContents) {
   EXPECT_EQ(result["best"]["rescored"]["draws"], 40);
   const auto structures = nlohmann::json::parse(read_file(root_ / "run" / "structures.json"));
   ASSERT_FALSE(structures.empty());
-  EXPECT_EQ(genome_from_json(structures[0], "structures[0]").fitness, best.fitness);
+  EXPECT_EQ(genome_from_json(structures[0], "structures[0]", testing::test_tasks()).fitness, best.fitness);
 }
 
 TEST_F(EvolutionRunTest, DpeLogHasOneLinePerZoom) {

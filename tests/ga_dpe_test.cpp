@@ -174,7 +174,7 @@ struct ZoomCase {
   double lo, hi;
 };
 
-class DpeInTheGa : public testing::TestWithParam<ZoomCase> {};
+class DpeInTheGa : public ::testing::TestWithParam<ZoomCase> {};
 
 TEST_P(DpeInTheGa, ZoomsAfterTheSmoothedCountFallsBelowFewAndRemapsEveryone) {
   const ZoomCase c = GetParam();
@@ -202,7 +202,7 @@ TEST_P(DpeInTheGa, ZoomsAfterTheSmoothedCountFallsBelowFewAndRemapsEveryone) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Halves, DpeInTheGa,
-                         testing::Values(ZoomCase{0, 8, 'L', -16.0, 0.0}, ZoomCase{8, 8, 'U', 0.0, 16.0},
+                         ::testing::Values(ZoomCase{0, 8, 'L', -16.0, 0.0}, ZoomCase{8, 8, 'U', 0.0, 16.0},
                                          ZoomCase{4, 8, 'M', -8.0, 8.0}));
 
 TEST(DpeInTheGaNoZoom, AnEvenlySpreadPopulationNeverZooms) {

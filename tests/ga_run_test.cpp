@@ -6,10 +6,10 @@
 #include <functional>
 #include <set>
 
-#include "support/experiments.hpp"
 #include "evodyn/base/error.hpp"
 #include "evodyn/ga/genetic_algorithm.hpp"
 #include "evodyn/eval/task.hpp"
+#include "support/experiments.hpp"
 
 namespace evodyn {
 namespace {
@@ -264,7 +264,7 @@ TEST(GaRun, RejectsAStateOfAnotherShape) {
 
 TEST(GaSettings, ReadsTheGaKeysAndRejectsUnknownOptionLetters) {
   Config config = evodyn::testing::defaults("dejong_f1");
-  const GaSettings paper = GaSettings::from_config(config);
+  const GaSettings paper = ga_settings(config);
   EXPECT_EQ(paper.population_size, 500);
   EXPECT_EQ(paper.total_trials, 48000);
   EXPECT_EQ(paper.crossover_rate, 0.6);
@@ -274,13 +274,13 @@ TEST(GaSettings, ReadsTheGaKeysAndRejectsUnknownOptionLetters) {
   EXPECT_EQ(paper.dpe_time_constant, 25.0);
   config.set_from_string("ga.options=ce");
   config.set_from_string("ga.mode=mutation");
-  const GaSettings ce = GaSettings::from_config(config);
+  const GaSettings ce = ga_settings(config);
   EXPECT_FALSE(ce.evaluate_all);
   EXPECT_FALSE(ce.log);
   EXPECT_EQ(ce.mode, SearchMode::MutationOnly);
   config.set_from_string("ga.options=cex");
   try {
-    GaSettings::from_config(config);
+    ga_settings(config);
     FAIL() << "accepted option letter x";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("ga.options"), std::string::npos) << e.what();
@@ -292,7 +292,7 @@ TEST(GaRun, FindsTheMinimumOfDeJongF1WithinTenThousandTrials) {
   const auto task = evodyn::testing::make_task(config);
   int successes = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    GeneticAlgorithm ga(GaSettings::from_config(config), make_encoding(config, *task), seed);
+    GeneticAlgorithm ga(ga_settings(config), make_encoding(config, task->parameters()), seed);
     run(ga, [&](const Bits& bits, Rng& rng) { return task->evaluate(ga.encoding().decode(bits), rng); }, seed);
     EXPECT_LE(ga.trials(), 10000 + 49);
     if (ga.best_ever().fitness <= 1e-2) ++successes;

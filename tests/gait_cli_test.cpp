@@ -7,12 +7,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "support/experiments.hpp"
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/genome/encoding.hpp"
 #include "evodyn/io/genome_file.hpp"
 #include "evodyn/io/plot.hpp"
 #include "evodyn/eval/task.hpp"
+#include "support/experiments.hpp"
 
 namespace evodyn {
 namespace {

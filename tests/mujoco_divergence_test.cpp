@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <sstream>
 
-#include "support/experiments.hpp"
 #include "evodyn/base/read_file.hpp"
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/config/config.hpp"
@@ -16,6 +15,7 @@
 #include "evodyn/base/rng.hpp"
 #include "evodyn/run/evolution_run.hpp"
 #include "evodyn/eval/task.hpp"
+#include "support/experiments.hpp"
 
 namespace {
 

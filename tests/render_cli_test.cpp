@@ -9,11 +9,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "support/experiments.hpp"
 #include "evodyn/io/genome_file.hpp"
 #include "evodyn/render/offscreen_renderer.hpp"
 #include "evodyn/render/png_file.hpp"
 #include "evodyn/eval/task.hpp"
+#include "support/experiments.hpp"
 #include "support/pixel_centroid.hpp"
 
 namespace evodyn {
@@ -117,7 +117,7 @@ class RenderCli : public ::testing::Test {
  protected:
   void SetUp() override {
     // ctest runs this suite's tests in parallel processes: one folder per process.
-    dir_ = std::filesystem::path(testing::TempDir()) / ("evodyn_render_cli_" + std::to_string(::getpid()));
+    dir_ = std::filesystem::path(::testing::TempDir()) / ("evodyn_render_cli_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
     GenomeRecord genome{single_sensor_config()};

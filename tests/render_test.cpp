@@ -6,13 +6,13 @@
 #include <cmath>
 #include <filesystem>
 
-#include "support/experiments.hpp"
 #include "evodyn/base/error.hpp"
 #include "evodyn/sim/mujoco_model.hpp"
 #include "evodyn/render/offscreen_renderer.hpp"
 #include "evodyn/render/png_file.hpp"
 #include "evodyn/render/render_episode.hpp"
 #include "evodyn/render/video_writer.hpp"
+#include "support/experiments.hpp"
 #include "support/pixel_centroid.hpp"
 
 namespace evodyn {
@@ -231,7 +231,7 @@ TEST_F(RenderTest, FloorGridAndPathAreDrawnOnlyWhenAsked) {
 TEST(PngFile, RoundTripsPixelsExactly) {
   RgbImage image(7, 5);
   for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = static_cast<std::uint8_t>(i * 37 % 256);
-  const auto path = std::filesystem::path(testing::TempDir()) / "evodyn_png_roundtrip.png";
+  const auto path = std::filesystem::path(::testing::TempDir()) / "evodyn_png_roundtrip.png";
   write_png(path, image);
   const RgbImage back = read_png(path);
   EXPECT_EQ(back.width, 7);
@@ -241,7 +241,7 @@ TEST(PngFile, RoundTripsPixelsExactly) {
 }
 
 TEST(PngFile, NonPngIsAnErrorNamingTheFile) {
-  const auto path = std::filesystem::path(testing::TempDir()) / "evodyn_not_a.png";
+  const auto path = std::filesystem::path(::testing::TempDir()) / "evodyn_not_a.png";
   { std::FILE* f = std::fopen(path.c_str(), "w"); std::fputs("hello", f); std::fclose(f); }
   try {
     read_png(path);
@@ -269,29 +269,37 @@ TEST(Image, ShrinkAveragesBlocksAndSideBySideLaysFramesOut) {
 
 // A scripted task: the fixture's box slides along +x at 1 unit per time unit
 // for 2 time units, in steps of 0.1.
-class SlidingBoxTask : public Task {
+class SlidingBoxTask : public TaskModel {
  public:
-  SlidingBoxTask() : model_(load_model_from_string(kScene, "render fixture")), data_(make_data(model_.get())) {}
+  SlidingBoxTask() : model_(load_model_from_string(kScene, "render fixture")) {}
   const std::vector<ParamSpec>& parameters() const override { return params_; }
-  double evaluate(std::span<const double>, Rng&) override { return 0.0; }
   double worst_error() const override { return 1.0; }
-  void play(std::span<const double>, Rng&, int, StepObserver& observer) override {
-    mj_resetData(model_.get(), data_.get());
-    for (int step = 0; step <= 20; ++step) {
-      data_->qpos[0] = -1.0 + 0.1 * step;
-      mj_forward(model_.get(), data_.get());
-      observer.on_step(model_.get(), data_.get(), 0.1 * step);
-    }
-  }
+  std::unique_ptr<Episode> start_episode() const override { return std::make_unique<Slide>(model_.get()); }
 
  private:
+  class Slide final : public Episode {
+   public:
+    explicit Slide(const mjModel* model) : model_(model), data_(make_data(model)) {}
+    double evaluate(std::span<const double>, Rng&) override { return 0.0; }
+    void play(std::span<const double>, Rng&, int, StepObserver& observer) override {
+      mj_resetData(model_, data_.get());
+      for (int step = 0; step <= 20; ++step) {
+        data_->qpos[0] = -1.0 + 0.1 * step;
+        mj_forward(model_, data_.get());
+        observer.on_step(model_, data_.get(), 0.1 * step);
+      }
+    }
+
+   private:
+    const mjModel* model_;
+    DataPtr data_;
+  };
   ModelPtr model_;
-  DataPtr data_;
   std::vector<ParamSpec> params_;
 };
 
 TEST(RenderEpisode, WritesEveryFrameTheStripAndTheVideo) {
-  const auto out = std::filesystem::path(testing::TempDir()) / "evodyn_render_episode";
+  const auto out = std::filesystem::path(::testing::TempDir()) / "evodyn_render_episode";
   std::filesystem::remove_all(out);
   SlidingBoxTask task;
   RenderSettings render;
@@ -334,7 +342,7 @@ TEST(RenderEpisode, WritesEveryFrameTheStripAndTheVideo) {
 }
 
 TEST(RenderEpisode, DurationShortensTheFilm) {
-  const auto out = std::filesystem::path(testing::TempDir()) / "evodyn_render_short";
+  const auto out = std::filesystem::path(::testing::TempDir()) / "evodyn_render_short";
   SlidingBoxTask task;
   RenderSettings render;
   render.width = 64;

@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "support/experiments.hpp"
 #include "evodyn/base/read_file.hpp"
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/base/error.hpp"
 #include "evodyn/run/evolution_run.hpp"
 #include "evodyn/eval/task.hpp"
+#include "support/experiments.hpp"
 #include "support/noisy_sphere_task.hpp"
 
 namespace evodyn {

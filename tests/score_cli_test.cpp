@@ -2,11 +2,11 @@
 // off), the same whatever the thread count. Its bad requests are in robustness_cli_test.
 #include <gtest/gtest.h>
 
-#include "support/experiments.hpp"
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/io/genome_file.hpp"
 #include "evodyn/eval/rescore.hpp"
 #include "evodyn/eval/task.hpp"
+#include "support/experiments.hpp"
 #include "support/cli_runner.hpp"
 
 namespace {
@@ -62,7 +62,7 @@ TEST_F(ScoreCli, ScoresAtTheFixedDurationUnlessAskedForTheEvolvedSettings) {
   const evodyn::GenomeRecord genome = evodyn::testing::read_genome(path);
   for (const bool as_evolved : {false, true}) {
     const Config config = as_evolved ? genome.config : genome.config.for_scoring();
-    const auto evaluator = evodyn::make_evaluator([config] { return evodyn::testing::make_task(config); }, 1);
+    const auto evaluator = evodyn::make_evaluator(evodyn::testing::make_task(config)->shared_model(), 1);
     const evodyn::Rescore r = evodyn::rescore(*evaluator, genome.parameters, 5, 40);
     const auto& cli = as_evolved ? evolved : exact;
     EXPECT_EQ(cli["mean"].get<double>(), r.mean) << as_evolved;

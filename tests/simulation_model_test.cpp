@@ -50,7 +50,7 @@ TEST(SimulationModel, MovesExactlyAsTheFullModel) {
 class SimulationModelFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::path(testing::TempDir()) / ("evodyn_sim_model_" + std::to_string(::getpid()));
+    dir_ = std::filesystem::path(::testing::TempDir()) / ("evodyn_sim_model_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir_ / "parts");
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }

@@ -8,11 +8,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "support/experiments.hpp"
 #include "evodyn/base/read_file.hpp"
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/io/genome_file.hpp"
 #include "evodyn/eval/task.hpp"
+#include "support/experiments.hpp"
 
 namespace evodyn {
 namespace {

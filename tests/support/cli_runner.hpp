@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "evodyn/base/read_file.hpp"
-#include "evodyn/io/atomic_file.hpp"
+#include "support/scratch.hpp"
 
 extern char** environ;
 
@@ -42,26 +42,21 @@ inline pid_t spawn_cli(const std::vector<std::string>& args, const std::filesyst
   return pid;
 }
 
-// A fixture with a fresh scratch folder (root_) and a blocking run().
+// Runs the binary with `args` to completion in `scratch`, where its output is captured.
+inline CliOutcome run_cli(const std::vector<std::string>& args, const std::filesystem::path& scratch) {
+  const pid_t pid = spawn_cli(args, scratch / "stdout", scratch / "stderr");
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(scratch / "stdout"), read_file(scratch / "stderr")};
+}
+
+// A fixture with a scratch folder of its own (root_) and a blocking run().
 class CliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = std::filesystem::temp_directory_path() /
-            ("evodyn_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(root_);
-    std::filesystem::create_directories(root_);
-  }
-  void TearDown() override { std::filesystem::remove_all(root_); }
+  CliOutcome run(const std::vector<std::string>& args) { return run_cli(args, root_); }
 
-  CliOutcome run(const std::vector<std::string>& args) {
-    const pid_t pid = spawn_cli(args, root_ / "stdout", root_ / "stderr");
-    int status = 0;
-    waitpid(pid, &status, 0);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(root_ / "stdout"), read_file(root_ / "stderr")};
-  }
-
-  std::filesystem::path root_;
+  ScratchFolder scratch_;
+  const std::filesystem::path& root_ = scratch_.path();
 };
 
 }  // namespace evodyn::testing
