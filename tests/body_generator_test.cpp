@@ -10,6 +10,7 @@
 #include "evodyn/sim/mujoco_model.hpp"
 #include "evodyn/eval/task.hpp"
 #include "support/experiments.hpp"
+#include "support/scratch.hpp"
 
 namespace evodyn {
 namespace {
@@ -21,11 +22,8 @@ const fs::path kShipped = fs::path(EVODYN_SOURCE_DIR) / "mjcf" / "insect.xml";
 class BodyGenerator : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("evodyn_body_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
     shipped_ = read_file(kShipped);
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   fs::path write(const std::string& name, const InsectVariation& variation) {
     const fs::path path = dir_ / name;
@@ -56,7 +54,8 @@ class BodyGenerator : public ::testing::Test {
     return {m->body_pos[3 * id], m->body_pos[3 * id + 1], m->body_pos[3 * id + 2]};
   }
 
-  fs::path dir_;
+  testing::ScratchFolder scratch_;
+  const fs::path& dir_ = scratch_.path();
   std::string shipped_;
 };
 

@@ -13,6 +13,7 @@
 #include "evodyn/io/plot.hpp"
 #include "evodyn/replay/replay.hpp"
 #include "evodyn/eval/task.hpp"
+#include "support/cli_runner.hpp"
 #include "support/experiments.hpp"
 
 namespace evodyn {
@@ -20,11 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class ChemotaxisReplay : public ::testing::Test {
+class ChemotaxisReplay : public testing::CliTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("chemotaxis_replay_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
     GenomeRecord genome{evodyn::testing::defaults("chemotaxis")};
     genome.config.set("task.duration", 5.0);
     const auto task = evodyn::testing::make_task(genome.config);
@@ -33,17 +32,16 @@ class ChemotaxisReplay : public ::testing::Test {
     genome.bits.resize(encoding.bit_count());
     for (auto& b : genome.bits) b = rng.bit();
     genome.parameters = encoding.decode(genome.bits);
-    genome_path_ = dir_ / "best.json";
+    genome_path_ = root_ / "best.json";
     write_file_atomically(genome_path_, genome_to_json(genome).dump());
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
-  fs::path dir_, genome_path_;
+  fs::path genome_path_;
 };
 
 TEST_F(ChemotaxisReplay, WritesSummaryTrajectoryAndFigure) {
   ReplayOptions options;
-  options.out = dir_ / "replay";
+  options.out = root_ / "replay";
   options.random_starts = 3;
   options.seed = 9;
   fs::create_directories(options.out);
@@ -77,7 +75,7 @@ TEST_F(ChemotaxisReplay, WritesSummaryTrajectoryAndFigure) {
 
 TEST_F(ChemotaxisReplay, ExplicitStartIsPlayedAsGiven) {
   ReplayOptions options;
-  options.out = dir_ / "explicit";
+  options.out = root_ / "explicit";
   options.starts = {{30.0, -40.0, 90.0}};
   fs::create_directories(options.out);
   replay_genome(evodyn::testing::read_genome(genome_path_), options);
@@ -87,11 +85,9 @@ TEST_F(ChemotaxisReplay, ExplicitStartIsPlayedAsGiven) {
 }
 
 TEST_F(ChemotaxisReplay, BehaviorAnalysisReportsTheSuccessFraction) {
-  const fs::path out = dir_ / "behavior.json";
-  const std::string command = std::string(EVODYN_BINARY) + " analyze behavior --json --starts 4 --genome " +
-                              genome_path_.string() + " > " + out.string();
-  ASSERT_EQ(std::system(command.c_str()), 0);
-  const auto report = nlohmann::json::parse(read_file(out));
+  const auto analysis = run({"analyze", "behavior", "--json", "--starts", "4", "--genome", genome_path_.string()});
+  ASSERT_EQ(analysis.status, 0) << analysis.err;
+  const auto report = nlohmann::json::parse(analysis.out);
   EXPECT_EQ(report["trials"].size(), 4u);
   const double fraction = report["success_fraction"].get<double>();
   EXPECT_GE(fraction, 0.0);

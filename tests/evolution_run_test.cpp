@@ -11,6 +11,7 @@
 #include "evodyn/io/genome_file.hpp"
 #include "support/experiments.hpp"
 #include "support/noisy_sphere_task.hpp"
+#include "support/scratch.hpp"
 
 namespace evodyn {
 namespace {
@@ -43,12 +44,6 @@ std::string log_without_seconds(const fs::path& dir) {
 
 class EvolutionRunTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() / ("evodyn_run_test_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
 
   void expect_same_results(const fs::path& a, const fs::path& b) {
     EXPECT_EQ(read_file(a / "best.json"), read_file(b / "best.json"));
@@ -58,7 +53,8 @@ class EvolutionRunTest : public ::testing::Test {
     EXPECT_EQ(log_without_seconds(a), log_without_seconds(b));
   }
 
-  fs::path root_;
+  testing::ScratchFolder scratch_;
+  const fs::path& root_ = scratch_.path();
   RunOptions serial_{1};
   RunOptions threaded_{2};
 };

@@ -9,6 +9,7 @@
 #include "evodyn/base/error.hpp"
 #include "evodyn/io/plot.hpp"
 #include "evodyn/base/rng.hpp"
+#include "support/scratch.hpp"
 
 namespace evodyn {
 namespace {
@@ -249,16 +250,14 @@ TEST(GaitDiagram, WritesAPngWithOneBarPerSwing) {
   if (!gnuplot_available()) GTEST_SKIP() << "gnuplot not installed";
   SyntheticGait gait{kTripod};
   gait.samples = 600;
-  const auto dir = std::filesystem::temp_directory_path() / ("evodyn_gait_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const testing::ScratchFolder dir;
   const auto png = dir / "gait.png";
   save_gait_diagram(gait.trace(), png, "synthetic tripod");
   std::ifstream in(png, std::ios::binary);
   char signature[8] = {};
   in.read(signature, 8);
   EXPECT_EQ(std::string(signature + 1, 3), "PNG");
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator{}), 1);
-  std::filesystem::remove_all(dir);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), std::filesystem::directory_iterator{}), 1);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "evodyn/run/evolution_run.hpp"
 #include "evodyn/eval/task.hpp"
 #include "support/experiments.hpp"
+#include "support/scratch.hpp"
 
 namespace {
 
@@ -38,9 +39,6 @@ std::string overpowered_chemotaxis_world() {
 class MujocoDivergence : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / ("evodyn_divergence_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
     evodyn::write_file_atomically(root_ / "overpowered.xml", overpowered_chemotaxis_world());
     // MuJoCo's default handlers would drop MUJOCO_LOG.TXT into the working folder.
     previous_dir_ = fs::current_path();
@@ -49,7 +47,6 @@ class MujocoDivergence : public ::testing::Test {
   void TearDown() override {
     EXPECT_FALSE(fs::exists(root_ / "MUJOCO_LOG.TXT"));
     fs::current_path(previous_dir_);
-    fs::remove_all(root_);
   }
 
   evodyn::Config config() const {
@@ -70,7 +67,9 @@ class MujocoDivergence : public ::testing::Test {
     return params;
   }
 
-  fs::path root_, previous_dir_;
+  evodyn::testing::ScratchFolder scratch_;
+  const fs::path& root_ = scratch_.path();
+  fs::path previous_dir_;
 };
 
 TEST_F(MujocoDivergence, ABlownUpGenomeGetsTheWorstErrorAndIsCounted) {

@@ -8,6 +8,7 @@
 #include <iterator>
 
 #include "evodyn/base/error.hpp"
+#include "support/scratch.hpp"
 
 namespace evodyn {
 namespace {
@@ -39,12 +40,9 @@ class PlotTest : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!gnuplot_available()) GTEST_SKIP() << "gnuplot not installed";
-    dir_ = fs::temp_directory_path() / ("evodyn_plot_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  testing::ScratchFolder scratch_;
+  const fs::path& dir_ = scratch_.path();
 };
 
 Figure sample_figure() {

@@ -13,7 +13,9 @@
 #include "evodyn/render/offscreen_renderer.hpp"
 #include "evodyn/render/png_file.hpp"
 #include "evodyn/eval/task.hpp"
+#include "support/cli_runner.hpp"
 #include "support/experiments.hpp"
+#include "support/genome_files.hpp"
 #include "support/pixel_centroid.hpp"
 
 namespace evodyn {
@@ -98,71 +100,46 @@ TEST(RenderChemotaxis, AgentIsDrawnWhereTheSimulationPutsIt) {
   EXPECT_GT(g, b + 40) << "the food patch is not drawn";
 }
 
-struct CliResult {
-  int status;
-  std::string output;
-};
-
-CliResult run_cli(const std::string& args) {
-  const std::string command = std::string(EVODYN_BINARY) + " " + args + " 2>&1";
-  std::FILE* pipe = popen(command.c_str(), "r");
-  CliResult run{-1, {}};
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) run.output.append(buffer, n);
-  run.status = pclose(pipe);
-  return run;
-}
-
-class RenderCli : public ::testing::Test {
+class RenderCli : public testing::CliTest {
  protected:
-  void SetUp() override {
-    // ctest runs this suite's tests in parallel processes: one folder per process.
-    dir_ = std::filesystem::path(::testing::TempDir()) / ("evodyn_render_cli_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-    GenomeRecord genome{single_sensor_config()};
-    genome.parameters = straight_ahead_parameters();
-    std::ofstream(dir_ / "genome.json") << genome_to_json(genome).dump();
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::filesystem::path dir_;
+  void SetUp() override { testing::write_genome_file(root_ / "genome.json", single_sensor_config(), straight_ahead_parameters()); }
 };
 
 TEST_F(RenderCli, FilmsAGenomeIntoFramesAndAFilmstrip) {
-  const CliResult run = run_cli("render --genome " + (dir_ / "genome.json").string() + " --out " + (dir_ / "film").string() +
+  const testing::CliOutcome result = run("render --genome " + (root_ / "genome.json").string() + " --out " + (root_ / "film").string() +
                           " --width 96 --height 72 --fps 5 --speed 5 --duration 20 --frames-every 5 --no-video");
-  ASSERT_EQ(run.status, 0) << run.output;
-  EXPECT_NE(run.output.find("filmed 21 frames"), std::string::npos) << run.output;
-  EXPECT_NE(run.output.find("--no-video"), std::string::npos) << run.output;
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_NE(result.out.find("filmed 21 frames"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("--no-video"), std::string::npos) << result.out;
   for (const char* frame : {"frame_00000.png", "frame_00005.png", "frame_00020.png"})
-    EXPECT_TRUE(std::filesystem::exists(dir_ / "film" / "frames" / frame)) << frame;
-  EXPECT_FALSE(std::filesystem::exists(dir_ / "film" / "video.mp4"));
-  const RgbImage strip = read_png(dir_ / "film" / "filmstrip.png");
+    EXPECT_TRUE(std::filesystem::exists(root_ / "film" / "frames" / frame)) << frame;
+  EXPECT_FALSE(std::filesystem::exists(root_ / "film" / "video.mp4"));
+  const RgbImage strip = read_png(root_ / "film" / "filmstrip.png");
   EXPECT_EQ(strip.width, 8 * 48 + 7 * 4);
   EXPECT_EQ(strip.height, 36);
 }
 
 TEST_F(RenderCli, BadRequestsAreOneLineErrors) {
-  const std::string base = "render --genome " + (dir_ / "genome.json").string() + " --out " + (dir_ / "bad").string();
-  CliResult run = run_cli(base + " --track torso");
-  EXPECT_EQ(WEXITSTATUS(run.status), 1);
-  EXPECT_NE(run.output.find("--track torso"), std::string::npos) << run.output;
-  run = run_cli(base + " --lesion");
-  EXPECT_EQ(WEXITSTATUS(run.status), 1);
-  EXPECT_NE(run.output.find("--lesion"), std::string::npos) << run.output;
-  run = run_cli(base + " --trial 9");
-  EXPECT_EQ(WEXITSTATUS(run.status), 1);
-  EXPECT_NE(run.output.find("trial 9"), std::string::npos) << run.output;
+  const std::string base = "render --genome " + (root_ / "genome.json").string() + " --out " + (root_ / "bad").string();
+  testing::CliOutcome result = run(base + " --track torso");
+  EXPECT_EQ(result.status, 1);
+  EXPECT_NE(result.err.find("--track torso"), std::string::npos) << result.err;
+  result = run(base + " --lesion");
+  EXPECT_EQ(result.status, 1);
+  EXPECT_NE(result.err.find("--lesion"), std::string::npos) << result.err;
+  result = run(base + " --trial 9");
+  EXPECT_EQ(result.status, 1);
+  EXPECT_NE(result.err.find("trial 9"), std::string::npos) << result.err;
 }
 
-TEST(RenderCliHelp, ListsEveryOption) {
-  const CliResult run = run_cli("render --help");
-  ASSERT_EQ(run.status, 0);
+TEST_F(RenderCli, HelpListsEveryOption) {
+  const testing::CliOutcome result = run("render --help");
+  ASSERT_EQ(result.status, 0);
   for (const char* option : {"--genome", "--model", "--out", "--width", "--height", "--fps", "--speed", "--duration",
                              "--trial", "--seed", "--camera-distance", "--azimuth", "--elevation", "--track",
                              "--no-video", "--frames-every", "--filmstrip-frames", "--render-threads", "--lesion",
                              "--multisamples", "--shadows", "--no-trail", "--no-grid", "--no-label"})
-    EXPECT_NE(run.output.find(option), std::string::npos) << option;
+    EXPECT_NE(result.out.find(option), std::string::npos) << option;
 }
 
 }  // namespace

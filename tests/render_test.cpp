@@ -10,10 +10,12 @@
 #include "evodyn/sim/mujoco_model.hpp"
 #include "evodyn/render/offscreen_renderer.hpp"
 #include "evodyn/render/png_file.hpp"
+#include "evodyn/render/scene_decor.hpp"
 #include "evodyn/render/render_episode.hpp"
 #include "evodyn/render/video_writer.hpp"
 #include "support/experiments.hpp"
 #include "support/pixel_centroid.hpp"
+#include "support/scratch.hpp"
 
 namespace evodyn {
 namespace {
@@ -228,20 +230,54 @@ TEST_F(RenderTest, FloorGridAndPathAreDrawnOnlyWhenAsked) {
   EXPECT_GT(orange, 40);
 }
 
+// The shipped insect with its first foot planted through the episode's private model: the
+// scene draws that foot dark and leaves the others in their own colour.
+TEST(SceneDecor, PlantedFeetAreDrawnDarkFromTheShownModelsPins) {
+  const ModelPtr shown = load_model("insect.xml");
+  const DataPtr data = make_data(shown.get());
+  mj_forward(shown.get(), data.get());
+  const int pin = mj_name2id(shown.get(), mjOBJ_EQUALITY, "pin_L1");
+  const int planted = mj_name2id(shown.get(), mjOBJ_GEOM, "foot_L1");
+  const int lifted = mj_name2id(shown.get(), mjOBJ_GEOM, "foot_R1");
+  ASSERT_GE(pin, 0);
+  shown->eq_active[pin] = 1;
+  mjvScene scene;
+  mjv_defaultScene(&scene);
+  mjv_makeScene(shown.get(), &scene, 1000);
+  mjvOption options;
+  mjv_defaultOption(&options);
+  mjvCamera camera;
+  mjv_defaultCamera(&camera);
+  mjv_updateScene(shown.get(), data.get(), &options, nullptr, &camera, mjCAT_ALL, &scene);
+  PlantedFeet(shown.get()).colour(shown.get(), &scene);
+  int seen = 0;
+  for (int g = 0; g < scene.ngeom; ++g) {
+    const mjvGeom& geom = scene.geoms[g];
+    if (geom.objtype != mjOBJ_GEOM) continue;
+    if (geom.objid == planted) EXPECT_LT(geom.rgba[0] + geom.rgba[1] + geom.rgba[2], 0.5f) << "planted foot";
+    if (geom.objid == lifted)
+      EXPECT_FLOAT_EQ(geom.rgba[0], shown->geom_rgba[4 * lifted]) << "a foot in the air keeps its colour";
+    seen += geom.objid == planted || geom.objid == lifted;
+  }
+  EXPECT_EQ(seen, 2);
+  mjv_freeScene(&scene);
+}
+
 TEST(PngFile, RoundTripsPixelsExactly) {
   RgbImage image(7, 5);
   for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = static_cast<std::uint8_t>(i * 37 % 256);
-  const auto path = std::filesystem::path(::testing::TempDir()) / "evodyn_png_roundtrip.png";
+  const testing::ScratchFolder scratch;
+  const auto path = scratch / "evodyn_png_roundtrip.png";
   write_png(path, image);
   const RgbImage back = read_png(path);
   EXPECT_EQ(back.width, 7);
   EXPECT_EQ(back.height, 5);
   EXPECT_EQ(back.pixels, image.pixels);
-  std::filesystem::remove(path);
 }
 
 TEST(PngFile, NonPngIsAnErrorNamingTheFile) {
-  const auto path = std::filesystem::path(::testing::TempDir()) / "evodyn_not_a.png";
+  const testing::ScratchFolder scratch;
+  const auto path = scratch / "evodyn_not_a.png";
   { std::FILE* f = std::fopen(path.c_str(), "w"); std::fputs("hello", f); std::fclose(f); }
   try {
     read_png(path);
@@ -249,7 +285,6 @@ TEST(PngFile, NonPngIsAnErrorNamingTheFile) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("evodyn_not_a.png"), std::string::npos);
   }
-  std::filesystem::remove(path);
 }
 
 TEST(Image, ShrinkAveragesBlocksAndSideBySideLaysFramesOut) {
@@ -299,8 +334,8 @@ class SlidingBoxTask : public TaskModel {
 };
 
 TEST(RenderEpisode, WritesEveryFrameTheStripAndTheVideo) {
-  const auto out = std::filesystem::path(::testing::TempDir()) / "evodyn_render_episode";
-  std::filesystem::remove_all(out);
+  const testing::ScratchFolder scratch;
+  const auto out = scratch / "film";
   SlidingBoxTask task;
   RenderSettings render;
   render.width = 96;
@@ -338,11 +373,11 @@ TEST(RenderEpisode, WritesEveryFrameTheStripAndTheVideo) {
     EXPECT_GT(std::filesystem::file_size(*summary.video), 1000u);
     EXPECT_FALSE(std::filesystem::exists(out / "video.mp4.tmp.mp4"));
   }
-  std::filesystem::remove_all(out);
 }
 
 TEST(RenderEpisode, DurationShortensTheFilm) {
-  const auto out = std::filesystem::path(::testing::TempDir()) / "evodyn_render_short";
+  const testing::ScratchFolder scratch;
+  const auto out = scratch / "film";
   SlidingBoxTask task;
   RenderSettings render;
   render.width = 64;
@@ -356,7 +391,6 @@ TEST(RenderEpisode, DurationShortensTheFilm) {
   EXPECT_EQ(summary.frames, 6);
   EXPECT_EQ(summary.png_frames, 0);
   EXPECT_FALSE(summary.video);
-  std::filesystem::remove_all(out);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "evodyn/eval/task.hpp"
 #include "support/experiments.hpp"
 #include "support/noisy_sphere_task.hpp"
+#include "support/scratch.hpp"
 
 namespace evodyn {
 namespace {
@@ -31,12 +32,8 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 class RunFingerprint : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("evodyn_fingerprint_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     shipped_ = read_file(kShippedLeg);
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   fs::path body(const std::string& name, const std::string& text) {
     write_file_atomically(dir_ / name, text);
@@ -57,7 +54,8 @@ class RunFingerprint : public ::testing::Test {
 
   static std::string fingerprint_of(const fs::path& model) { return evodyn::testing::make_task(leg_on(model))->fingerprint(); }
 
-  fs::path dir_;
+  testing::ScratchFolder scratch_;
+  const fs::path& dir_ = scratch_.path();
   std::string shipped_;
 };
 

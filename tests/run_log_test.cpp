@@ -9,6 +9,7 @@
 
 #include "evodyn/run/checkpoint.hpp"
 #include "evodyn/base/number_format.hpp"
+#include "support/scratch.hpp"
 
 namespace evodyn {
 namespace {
@@ -49,7 +50,8 @@ TEST(RunLog, CsvNumbersReadBackToTheSameDoubles) {
 }
 
 TEST(RunLog, HistoryAndZoomsSurviveACheckpointRoundTrip) {
-  const auto path = std::filesystem::temp_directory_path() / ("evodyn_run_log_test_" + std::to_string(::getpid()) + ".json");
+  const testing::ScratchFolder scratch;
+  const auto path = scratch / "checkpoint.json";
   Checkpoint c;
   c.config = {{"task.name", "x"}};
   c.ga_state = {{"anything", 1}};
@@ -58,7 +60,6 @@ TEST(RunLog, HistoryAndZoomsSurviveACheckpointRoundTrip) {
   c.seconds = 12.5;
   write_checkpoint(path, c);
   const Checkpoint back = read_checkpoint(path);
-  std::filesystem::remove(path);
   EXPECT_EQ(log_csv(back.history), log_csv(c.history));
   EXPECT_EQ(dpe_log(back.zooms), dpe_log(c.zooms));
   EXPECT_EQ(back.seconds, 12.5);

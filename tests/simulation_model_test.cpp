@@ -9,6 +9,7 @@
 
 #include "evodyn/base/error.hpp"
 #include "evodyn/sim/mujoco_model.hpp"
+#include "support/scratch.hpp"
 
 namespace evodyn {
 namespace {
@@ -50,15 +51,14 @@ TEST(SimulationModel, MovesExactlyAsTheFullModel) {
 class SimulationModelFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::path(::testing::TempDir()) / ("evodyn_sim_model_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir_ / "parts");
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
   std::filesystem::path write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;
     return dir_ / name;
   }
-  std::filesystem::path dir_;
+  testing::ScratchFolder scratch_;
+  const std::filesystem::path& dir_ = scratch_.path();
 };
 
 TEST_F(SimulationModelFiles, IncludesResolveBesideTheFile) {

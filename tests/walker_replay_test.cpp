@@ -12,23 +12,20 @@
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/io/genome_file.hpp"
 #include "evodyn/eval/task.hpp"
+#include "support/cli_runner.hpp"
 #include "support/experiments.hpp"
+#include "support/genome_files.hpp"
+#include "support/random_params.hpp"
 
 namespace evodyn {
 namespace {
 
 std::filesystem::path write_genome(const std::string& task_name, const std::filesystem::path& dir) {
-  Config config = evodyn::testing::defaults(task_name);
+  Config config = testing::defaults(task_name);
   config.set("task.duration", 20.0);
-  auto task = evodyn::testing::make_task(config);
-  Rng rng(5);
-  std::vector<double> params;
-  const KindRanges ranges;
-  for (const auto& p : task->parameters()) params.push_back(rng.uniform(ranges.of(p.kind).lo, ranges.of(p.kind).hi));
-  const std::size_t bits = make_encoding(config, task->parameters()).bit_count();
-  const auto path = dir / (task_name + ".json");
-  write_file_atomically(path, genome_to_json(GenomeRecord{config, Bits(bits, 0), params}).dump());
-  return path;
+  const auto specs = find_task_kind(testing::test_tasks(), task_name).parameters(config);
+  const std::size_t bits = make_encoding(config, specs).bit_count();
+  return testing::write_genome_file(dir / (task_name + ".json"), config, testing::random_params(specs, 5), Bits(bits, 0));
 }
 
 std::vector<std::string> lines_of(const std::filesystem::path& path) {
@@ -38,15 +35,14 @@ std::vector<std::string> lines_of(const std::filesystem::path& path) {
   return lines;
 }
 
-TEST(WalkerReplay, WritesOneTraceRowPerStep) {
-  const auto dir = std::filesystem::temp_directory_path() / ("evodyn_walker_replay_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+class WalkerReplay : public testing::CliTest {};
+
+TEST_F(WalkerReplay, WritesOneTraceRowPerStep) {
   for (const std::string task : {"leg", "walker"}) {
-    const auto genome = write_genome(task, dir);
-    const auto out = dir / (task + "_replay");
-    const std::string command = std::string(EVODYN_BINARY) + " replay --genome " + genome.string() + " --out " +
-                                out.string() + " --start -0.95 --lesion > /dev/null 2>&1";
-    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    const auto genome = write_genome(task, root_);
+    const auto out = root_ / (task + "_replay");
+    const auto replay = run({"replay", "--genome", genome.string(), "--out", out.string(), "--start", "-0.95", "--lesion"});
+    ASSERT_EQ(replay.status, 0) << replay.err;
     const auto rows = lines_of(out / "trace_0.csv");
     ASSERT_EQ(rows.size(), 1u + 201u) << "header + the start + 200 steps of 0.1";
     const std::string& header = rows.front();
@@ -58,7 +54,6 @@ TEST(WalkerReplay, WritesOneTraceRowPerStep) {
     // --start -0.95: every leg at 95% of its full backward angle (-pi/6).
     for (double angle : summary["walks"][0]["start_angles"]) EXPECT_NEAR(angle, -0.95 * 0.5235987756, 1e-9);
   }
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -50,10 +51,19 @@ inline CliOutcome run_cli(const std::vector<std::string>& args, const std::files
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(scratch / "stdout"), read_file(scratch / "stderr")};
 }
 
+// Arguments separated by spaces (paths in tests have none).
+inline std::vector<std::string> split_arguments(const std::string& arguments) {
+  std::vector<std::string> args;
+  std::istringstream in(arguments);
+  for (std::string arg; in >> arg;) args.push_back(arg);
+  return args;
+}
+
 // A fixture with a scratch folder of its own (root_) and a blocking run().
 class CliTest : public ::testing::Test {
  protected:
   CliOutcome run(const std::vector<std::string>& args) { return run_cli(args, root_); }
+  CliOutcome run(const std::string& arguments) { return run_cli(split_arguments(arguments), root_); }
 
   ScratchFolder scratch_;
   const std::filesystem::path& root_ = scratch_.path();
