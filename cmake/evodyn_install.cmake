@@ -5,9 +5,8 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 get_property(layers GLOBAL PROPERTY EVODYN_LAYERS)
-install(TARGETS evodyn ${layers} evodyn_all EXPORT evodynTargets
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS evodyn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ${layers} evodyn_all EXPORT evodynTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/include/evodyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # bin/../share/evodyn: the layout base/data_dir.hpp looks for.
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/mjcf ${CMAKE_SOURCE_DIR}/configs DESTINATION share/evodyn)
