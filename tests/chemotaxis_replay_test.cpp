@@ -15,6 +15,7 @@
 #include "evodyn/eval/task.hpp"
 #include "support/cli_runner.hpp"
 #include "support/experiments.hpp"
+#include "support/genome_files.hpp"
 
 namespace evodyn {
 namespace {
@@ -24,16 +25,9 @@ namespace fs = std::filesystem;
 class ChemotaxisReplay : public testing::CliTest {
  protected:
   void SetUp() override {
-    GenomeRecord genome{evodyn::testing::defaults("chemotaxis")};
-    genome.config.set("task.duration", 5.0);
-    const auto task = evodyn::testing::make_task(genome.config);
-    const Encoding encoding = make_encoding(genome.config, task->parameters());
-    Rng rng(4);
-    genome.bits.resize(encoding.bit_count());
-    for (auto& b : genome.bits) b = rng.bit();
-    genome.parameters = encoding.decode(genome.bits);
-    genome_path_ = root_ / "best.json";
-    write_file_atomically(genome_path_, genome_to_json(genome).dump());
+    Config config = testing::defaults("chemotaxis");
+    config.set("task.duration", 5.0);
+    genome_path_ = testing::write_genome_file(root_ / "best.json", testing::random_genome(config, 4));
   }
 
   fs::path genome_path_;

@@ -10,6 +10,7 @@
 #include "evodyn/eval/task.hpp"
 #include "support/cli_runner.hpp"
 #include "support/experiments.hpp"
+#include "support/genome_files.hpp"
 
 namespace evodyn {
 namespace {
@@ -20,18 +21,7 @@ class GaitCli : public testing::CliTest {
  protected:
   // A random walker genome saved like best.json.
   fs::path random_walker_genome() {
-    Config config = evodyn::testing::defaults("walker");
-    const auto task = evodyn::testing::make_task(config);
-    const Encoding encoding = make_encoding(config, task->parameters());
-    Rng rng(11);
-    Bits bits(encoding.bit_count());
-    for (auto& b : bits) b = rng.bit();
-    std::vector<std::string> names;
-    for (const auto& p : encoding.params()) names.push_back(p.name);
-    const GenomeRecord record{config, bits, encoding.decode(bits), names, encoding.intervals()};
-    const fs::path path = root_ / "best.json";
-    write_file_atomically(path, genome_to_json(record).dump());
-    return path;
+    return testing::write_genome_file(root_ / "best.json", testing::random_genome(testing::defaults("walker"), 11));
   }
 };
 
@@ -99,13 +89,8 @@ TEST_F(GaitCli, BadBodyOptionsFailWithOneLine) {
 }
 
 TEST_F(GaitCli, AnalyzeGaitRejectsOtherTasks) {
-  Config config = evodyn::testing::defaults("chemotaxis");
-  const auto task = evodyn::testing::make_task(config);
-  const Encoding encoding = make_encoding(config, task->parameters());
-  Bits bits(encoding.bit_count(), 0);
-  const GenomeRecord record{config, bits, encoding.decode(bits), {}, encoding.intervals()};
-  const fs::path path = root_ / "chemo.json";
-  write_file_atomically(path, genome_to_json(record).dump());
+  const fs::path path =
+      testing::write_genome_file(root_ / "chemo.json", testing::random_genome(testing::defaults("chemotaxis"), 1));
   const testing::CliOutcome r = run("analyze gait --genome " + path.string());
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("needs a walker or leg genome"), std::string::npos) << r.err;

@@ -7,6 +7,7 @@
 #include "evodyn/eval/rescore.hpp"
 #include "evodyn/eval/task.hpp"
 #include "support/experiments.hpp"
+#include "support/genome_files.hpp"
 #include "support/cli_runner.hpp"
 
 namespace {
@@ -18,18 +19,12 @@ class ScoreCli : public evodyn::testing::CliTest {
  protected:
   // A random chemotaxis genome on short trials, so that a score takes milliseconds.
   fs::path write_genome() {
-    evodyn::GenomeRecord genome{evodyn::testing::defaults("chemotaxis")};
-    genome.config.set("task.duration", 4.0);
-    genome.config.set("task.duration_jitter", 0.5);
-    const auto task = evodyn::testing::make_task(genome.config);
-    const evodyn::Encoding encoding = evodyn::make_encoding(genome.config, task->parameters());
-    evodyn::Rng rng(12);
-    genome.bits.resize(encoding.bit_count());
-    for (auto& b : genome.bits) b = rng.bit();
-    genome.parameters = encoding.decode(genome.bits);
+    evodyn::Config config = evodyn::testing::defaults("chemotaxis");
+    config.set("task.duration", 4.0);
+    config.set("task.duration_jitter", 0.5);
+    evodyn::GenomeRecord genome = evodyn::testing::random_genome(config, 12);
     genome.fitness = 123.0;
-    const fs::path path = root_ / "best.json";
-    evodyn::write_file_atomically(path, evodyn::genome_to_json(genome).dump());
+    const fs::path path = evodyn::testing::write_genome_file(root_ / "best.json", genome);
     return path;
   }
 
