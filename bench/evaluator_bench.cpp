@@ -1,9 +1,13 @@
 // Evaluations per second of a CPU-bound synthetic task (a 6-neuron CTRNN run for
-// 1000 Euler steps from random states) with 1 and 2 evaluation threads.
+// 1000 Euler steps from random states) with 1 and 2 evaluation threads; the cost of compiling
+// a body and of starting an episode of a loaded model.
 #include <benchmark/benchmark.h>
 
 #include "evodyn/ctrnn/ctrnn.hpp"
 #include "evodyn/eval/evaluator.hpp"
+#include "evodyn/experiment/experiment.hpp"
+#include "evodyn/sim/mujoco_model.hpp"
+#include "evodyn/tasks/task_list.hpp"
 
 namespace {
 
@@ -58,3 +62,20 @@ void BM_EvaluatorBatch(benchmark::State& state) {
 BENCHMARK(BM_EvaluatorBatch)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// What starting a run costs per compiled body, and what sharing one costs instead: before the
+// task-model split every evaluation worker (and every re-scoring worker) compiled its own.
+void BM_CompileBody(benchmark::State& state, const char* file, bool simulation_only) {
+  for (auto _ : state)
+    benchmark::DoNotOptimize(simulation_only ? evodyn::load_simulation_model(file) : evodyn::load_model(file));
+}
+BENCHMARK_CAPTURE(BM_CompileBody, chemotaxis, "chemotaxis.xml", true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CompileBody, insect, "insect.xml", false)->Unit(benchmark::kMillisecond);
+
+void BM_StartEpisode(benchmark::State& state, const char* task) {
+  const auto model = evodyn::load_task_model(evodyn::experiment_defaults(task, evodyn::shipped_task_kinds()),
+                                             evodyn::shipped_task_kinds());
+  for (auto _ : state) benchmark::DoNotOptimize(model->start_episode());
+}
+BENCHMARK_CAPTURE(BM_StartEpisode, chemotaxis, "chemotaxis")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_StartEpisode, walker, "walker")->Unit(benchmark::kMicrosecond);
