@@ -19,7 +19,7 @@ void BM_GenerationBookkeeping(benchmark::State& state) {
   settings.mutation_rate = 0.0001;
   settings.dpe_time_constant = 50.0;
   settings.total_trials = std::int64_t{1} << 62;
-  GeneticAlgorithm ga(settings, Encoding(params, 4, KindRanges{}), 1);
+  GeneticAlgorithm ga(settings, Encoding(params, 4, KindRanges{}, Grid::GAucsd), 1);
 
   std::vector<std::size_t> indices(500);
   std::iota(indices.begin(), indices.end(), std::size_t{0});

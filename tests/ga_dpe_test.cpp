@@ -80,11 +80,11 @@ TEST(DpeZoomGenome, RemapsTheGrayBitsOfHandBuiltGenomes) {
   EXPECT_EQ(zoomed({0, 0, 0, 0, 1, 1, 1, 0}, 'M', 0), (Bits{0, 0, 0, 0, 1, 0, 0, 0}));
 }
 
-TEST(DpeZoomGenome, GenomesInsideTheNewIntervalKeepTheirValueToWithinOneNewStep) {
+TEST(DpeZoomGenome, OnTheInclusiveGridGenomesInsideTheNewIntervalKeepTheirValueToWithinOneNewStep) {
   for (int bits = 2; bits <= 8; ++bits) {
     const std::uint32_t levels = 1u << bits;
     for (char half : {'L', 'U', 'M'}) {
-      Encoding encoding({{"w", ParamKind::Weight}}, bits, KindRanges{});
+      Encoding encoding({{"w", ParamKind::Weight}}, bits, KindRanges{}, Grid::Inclusive);
       const Interval after = ga::zoom_interval(encoding.intervals()[0], half);
       Encoding zoomed_encoding = encoding;
       zoomed_encoding.intervals()[0] = after;
@@ -108,12 +108,56 @@ TEST(DpeZoomGenome, GenomesInsideTheNewIntervalKeepTheirValueToWithinOneNewStep)
   }
 }
 
+TEST(DpeZoomGenome, OnGAucsdsGridGenomesInsideTheNewIntervalKeepTheirValueExactly) {
+  // Weights [-16, 16] and time constants [0.5, 5]: every grid value is exact in binary, so
+  // "the same value" is equality. The new low bit, drawn at random, can only add one new step.
+  const KindRanges ranges;
+  for (ParamKind kind : {ParamKind::Weight, ParamKind::TimeConstant})
+    for (int bits = 2; bits <= 8; ++bits) {
+      const std::uint32_t levels = 1u << bits;
+      for (char half : {'L', 'U', 'M'}) {
+        const Encoding encoding({{"p", kind}}, bits, ranges, Grid::GAucsd);
+        Encoding zoomed_encoding = encoding;
+        zoomed_encoding.intervals()[0] = ga::zoom_interval(encoding.intervals()[0], half);
+        const std::uint32_t first = half == 'L' ? 0 : half == 'U' ? levels / 2 : levels / 4;
+        for (std::uint32_t v = first; v < first + levels / 2; ++v)
+          for (int low = 0; low < 2; ++low) {
+            Bits genome(bits);
+            encoding.set_level(genome, 0, v);
+            const Bits after = zoom_with_low_bit(genome, 0, bits, half, low);
+            const std::uint32_t level = zoomed_encoding.level(after, 0);
+            Bits kept = after;
+            zoomed_encoding.set_level(kept, 0, level & ~1u);
+            EXPECT_EQ(zoomed_encoding.value(kept, 0), encoding.value(genome, 0))
+                << to_string(kind) << ", " << bits << " bits, half " << half << ", level " << v;
+          }
+      }
+    }
+}
+
+TEST(DpeZoomGenome, OnTheInclusiveGridTheUpperAndMiddleHalvesMoveEveryValue) {
+  // Their halves start at lo + w/2 and lo + w/4, which are no grid points of 15 steps.
+  const Encoding encoding({{"w", ParamKind::Weight}}, 4, KindRanges{}, Grid::Inclusive);
+  for (char half : {'U', 'M'}) {
+    Encoding zoomed_encoding = encoding;
+    zoomed_encoding.intervals()[0] = ga::zoom_interval(encoding.intervals()[0], half);
+    const std::uint32_t first = half == 'U' ? 8 : 4;
+    for (std::uint32_t v = first; v < first + 8; ++v) {
+      Bits genome(4);
+      encoding.set_level(genome, 0, v);
+      Bits kept = zoom_with_low_bit(genome, 0, 4, half, 0);
+      zoomed_encoding.set_level(kept, 0, zoomed_encoding.level(kept, 0) & ~1u);
+      EXPECT_NE(zoomed_encoding.value(kept, 0), encoding.value(genome, 0)) << half << " level " << v;
+    }
+  }
+}
+
 TEST(DpeZoomGenome, EveryNewLevelIsReachableFromTheOldHalf) {
   // The old half has 2^(b-1) levels, each with two choices of the new low bit: together
   // they must cover all 2^b levels of the zoomed interval exactly once.
   const int bits = 5;
   const std::uint32_t levels = 1u << bits;
-  Encoding encoding({{"w", ParamKind::Weight}}, bits, KindRanges{});
+  Encoding encoding({{"w", ParamKind::Weight}}, bits, KindRanges{}, Grid::GAucsd);
   for (char half : {'L', 'U', 'M'}) {
     const std::uint32_t first = half == 'L' ? 0 : half == 'U' ? levels / 2 : levels / 4;
     std::vector<int> hits(levels, 0);
@@ -132,7 +176,7 @@ TEST(DpeZoomGenome, EveryNewLevelIsReachableFromTheOldHalf) {
 struct FrozenPopulation {
   GeneticAlgorithm ga;
   explicit FrozenPopulation(std::uint32_t first_level, std::uint32_t level_count)
-      : ga(settings(), Encoding({{"a", ParamKind::Weight}, {"b", ParamKind::Weight}}, 4, KindRanges{}), 17) {
+      : ga(settings(), Encoding({{"a", ParamKind::Weight}, {"b", ParamKind::Weight}}, 4, KindRanges{}, Grid::GAucsd), 17) {
     nlohmann::json state = ga.save_state();
     Rng rng(99);
     for (auto& genome : state["population"]) {

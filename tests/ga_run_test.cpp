@@ -21,7 +21,7 @@ double noisy_ones(const Bits& bits, Rng& rng) { Rng r = rng; return ones(bits, r
 Encoding weights(std::size_t count, int bits = 4) {
   std::vector<ParamSpec> params;
   for (std::size_t i = 0; i < count; ++i) params.push_back({"w" + std::to_string(i), ParamKind::Weight});
-  return Encoding(params, bits, KindRanges{});
+  return Encoding(params, bits, KindRanges{}, Grid::GAucsd);
 }
 
 // Evaluates what the GA asks for, with each genome's own random stream.

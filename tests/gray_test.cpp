@@ -25,9 +25,10 @@ TEST(Gray, NeighbouringValuesDifferInOneBit) {
     ASSERT_EQ(std::popcount(gray_encode(v) ^ gray_encode(v + 1)), 1) << v;
 }
 
-TEST(Encoding, LevelsZeroAndMaxDecodeToTheExactEndsOfTheRange) {
+TEST(Encoding, OnTheInclusiveGridLevelsZeroAndMaxDecodeToTheExactEndsOfTheRange) {
   for (int bits : {2, 4, 10, 17}) {
-    const Encoding encoding({{"w", ParamKind::Weight}, {"tau", ParamKind::TimeConstant}}, bits, KindRanges{});
+    const Encoding encoding({{"w", ParamKind::Weight}, {"tau", ParamKind::TimeConstant}}, bits, KindRanges{},
+                            Grid::Inclusive);
     Bits genome(encoding.bit_count());
     encoding.set_level(genome, 0, 0);
     encoding.set_level(genome, 1, (1u << bits) - 1);
@@ -41,7 +42,7 @@ TEST(Encoding, LevelsZeroAndMaxDecodeToTheExactEndsOfTheRange) {
 }
 
 TEST(Encoding, SetLevelWritesTheGrayCodeMostSignificantBitFirst) {
-  const Encoding encoding({{"a", ParamKind::Threshold}, {"b", ParamKind::Threshold}}, 4, KindRanges{});
+  const Encoding encoding({{"a", ParamKind::Threshold}, {"b", ParamKind::Threshold}}, 4, KindRanges{}, Grid::GAucsd);
   Bits genome(8, 0);
   encoding.set_level(genome, 1, 5);  // Gray 0111
   EXPECT_EQ(genome, (Bits{0, 0, 0, 0, 0, 1, 1, 1}));

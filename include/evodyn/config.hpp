@@ -27,6 +27,9 @@ struct KeySpec {
   // Set for settings that only shape evolution (such as trial-length jitter): the value a
   // genome is judged under once evolved (Config::for_scoring).
   std::optional<Value> scoring_value = std::nullopt;
+  // Set for keys added after runs were first saved: the behaviour a saved config (best.json,
+  // a checkpoint) that does not name the key was made under, so it still means what it meant.
+  std::optional<Value> legacy_value = std::nullopt;
 };
 
 class Schema {
@@ -49,7 +52,8 @@ class Config {
   // Reads a TOML file; `source` in messages is the path as given.
   static Config load_file(const std::string& path);
   static Config from_toml_string(const std::string& text, const std::string& source);
-  // A config saved by to_json() (best.json, checkpoints).
+  // A config saved by to_json() (best.json, checkpoints); a key it does not name takes its
+  // legacy value if it has one (legacy_keys() lists them), else its default.
   static Config from_json(const nlohmann::json& j, const std::string& source);
   // Defaults of every key for a task kind.
   static Config defaults(const std::string& task_name);
@@ -66,6 +70,8 @@ class Config {
 
   const std::string& task_name() const { return get_string("task.name"); }
   const std::string& source() const { return source_; }
+  // Keys the saved config this was read from did not name, holding their legacy value.
+  const std::vector<std::string>& legacy_keys() const { return legacy_keys_; }
   const Schema& schema() const { return schema_; }
   nlohmann::json to_json() const;
   // This config with every evolution-only key at its scoring value: the task as the paper
@@ -82,6 +88,7 @@ class Config {
   Schema schema_;
   std::string source_;
   std::map<std::string, Value> values_;
+  std::vector<std::string> legacy_keys_;
 };
 
 }  // namespace evodyn

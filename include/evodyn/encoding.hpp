@@ -1,8 +1,8 @@
 #pragma once
 // The map from a bit string to real parameters: each parameter owns a fixed number
-// of Gray-coded bits (most significant first) mapped linearly onto its interval,
-// both ends included. Intervals start at the range of the parameter's kind and are
-// narrowed by Dynamic Parameter Encoding during a run.
+// of Gray-coded bits (most significant first) whose level is mapped linearly onto its
+// interval, on one of two grids. Intervals start at the range of the parameter's kind
+// and are narrowed by Dynamic Parameter Encoding during a run.
 #include <cstdint>
 #include <span>
 #include <string>
@@ -14,6 +14,14 @@ using Bits = std::vector<std::uint8_t>;  // one 0/1 value per locus
 
 enum class ParamKind { TimeConstant, Threshold, Weight, InputWeight };
 const char* to_string(ParamKind kind);
+
+// Where the 2^n levels of an n-bit parameter sit in its interval [lo, hi].
+//   GAucsd:    lo + (hi - lo) * level / 2^n, the lower ends of 2^n equal subintervals (hi is
+//              never reached; 0 is a grid point of a symmetric range). DPE's halves are unions
+//              of these subintervals, so a zoom keeps every value on the grid (GAucsd's decoding).
+//   Inclusive: lo + (hi - lo) * level / (2^n - 1), both ends included (evodyn's first grid,
+//              kept so that genomes evolved on it decode as they were evolved).
+enum class Grid { GAucsd, Inclusive };
 
 struct ParamSpec {
   std::string name;  // e.g. "tau[sensor]", "w[inter->motor]"
@@ -37,9 +45,10 @@ struct KindRanges {
 class Encoding {
  public:
   Encoding() = default;
-  Encoding(std::vector<ParamSpec> params, int bits_per_param, const KindRanges& ranges);
+  Encoding(std::vector<ParamSpec> params, int bits_per_param, const KindRanges& ranges, Grid grid);
 
   int bits_per_param() const { return bits_; }
+  Grid grid() const { return grid_; }
   std::size_t param_count() const { return params_.size(); }
   std::size_t bit_count() const { return params_.size() * static_cast<std::size_t>(bits_); }
   const std::vector<ParamSpec>& params() const { return params_; }
@@ -57,6 +66,7 @@ class Encoding {
   std::vector<ParamSpec> params_;
   std::vector<Interval> intervals_;
   int bits_ = 4;
+  Grid grid_ = Grid::GAucsd;
 };
 
 }  // namespace evodyn

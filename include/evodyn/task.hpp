@@ -64,7 +64,7 @@ const std::vector<TaskKind>& task_kinds();
 const TaskKind& find_task_kind(const std::string& name);  // throws Error listing the known names
 
 std::unique_ptr<Task> make_task(const Config& config);
-// The encoding of a task's parameters with the config's bit count and ranges.
+// The encoding of a task's parameters with the config's bit count, ranges and grid.
 Encoding make_encoding(const Config& config, const Task& task);
 
 }  // namespace evodyn

@@ -196,6 +196,11 @@ Config Config::from_json(const nlohmann::json& j, const std::string& source) {
       throw Error(source + ": config: " + key + ": must be " + type_name(spec->type));
     }
   }
+  for (const auto& spec : config.schema_.keys())
+    if (spec.legacy_value && !j.contains(spec.key)) {
+      config.values_[spec.key] = *spec.legacy_value;
+      config.legacy_keys_.push_back(spec.key);
+    }
   return config;
 }
 
@@ -217,12 +222,14 @@ void Config::set_from_string(const std::string& assignment) {
   if (!value && spec->type == ValueType::String) value = Value{text};
   if (!value) throw Error("--set " + key + ": '" + text + "' is not " + type_name(spec->type));
   values_[key] = checked(*spec, std::move(*value), "--set " + assignment);
+  std::erase(legacy_keys_, key);
 }
 
 void Config::set(const std::string& key, Value value) {
   const KeySpec* spec = schema_.find(key);
   if (!spec) throw Error(source_ + ": " + key + ": unknown key");
   values_[key] = checked(*spec, std::move(value));
+  std::erase(legacy_keys_, key);
 }
 
 Value Config::checked(const KeySpec& spec, Value value) const {

@@ -1,5 +1,7 @@
 // The keys every experiment has. Names follow GAucsd's parameter file where one
-// exists; defaults are the paper's Appendix settings for chemotaxis.
+// exists; defaults are the paper's Appendix settings for chemotaxis, and GAucsd's own
+// decoding. Keys added after runs were first saved carry the
+// value those runs were made under (their legacy value).
 #include "evodyn/config.hpp"
 
 namespace evodyn {
@@ -27,8 +29,11 @@ Schema core_schema() {
   s.add({"ga.dpe_time_constant", T::Double, 25.0, "Smoothing time constant of the DPE bit counts, in generations", 1, inf});
   s.add({"ga.mode", T::String, std::string("standard"), "Search mode of the paper's section 4",
          -inf, inf, {"standard", "random", "selection", "crossover", "mutation"}});
-
   s.add({"encoding.bits_per_parameter", T::Int, std::int64_t{4}, "Bits per parameter, Gray-coded", 2, 30});
+  s.add({"encoding.grid", T::String, std::string("gaucsd"),
+         "Values of a parameter's 2^n levels: gaucsd lo + (hi - lo) * level / 2^n (GAucsd; hi is never reached), "
+         "inclusive lo + (hi - lo) * level / (2^n - 1) (both ends)",
+         -inf, inf, {"gaucsd", "inclusive"}, std::nullopt, Value{std::string("inclusive")}});
   s.add({"encoding.time_constant_range", T::DoubleList, std::vector<double>{0.5, 5.0}, "Range of time constants [lo, hi]", 1e-6, inf});
   s.add({"encoding.threshold_range", T::DoubleList, std::vector<double>{-4.0, 4.0}, "Range of thresholds [lo, hi]"});
   s.add({"encoding.weight_range", T::DoubleList, std::vector<double>{-16.0, 16.0}, "Range of connection weights [lo, hi]"});

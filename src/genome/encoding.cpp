@@ -25,8 +25,8 @@ const Interval& KindRanges::of(ParamKind kind) const {
   return weight;
 }
 
-Encoding::Encoding(std::vector<ParamSpec> params, int bits_per_param, const KindRanges& ranges)
-    : params_(std::move(params)), bits_(bits_per_param) {
+Encoding::Encoding(std::vector<ParamSpec> params, int bits_per_param, const KindRanges& ranges, Grid grid)
+    : params_(std::move(params)), bits_(bits_per_param), grid_(grid) {
   if (bits_ < 2 || bits_ > 30)
     throw Error("encoding.bits_per_parameter: must be in [2, 30], got " + std::to_string(bits_));
   intervals_.reserve(params_.size());
@@ -47,9 +47,11 @@ void Encoding::set_level(std::span<std::uint8_t> bits, std::size_t p, std::uint3
 }
 
 double Encoding::value(std::span<const std::uint8_t> bits, std::size_t p) const {
-  const double top = static_cast<double>((1u << bits_) - 1u);
+  // The number of steps the interval is divided into: 2^n on GAucsd's grid, 2^n - 1 when
+  // the top level sits on hi.
+  const std::uint32_t steps = grid_ == Grid::GAucsd ? 1u << bits_ : (1u << bits_) - 1u;
   const Interval& range = intervals_[p];
-  return range.lo + (range.hi - range.lo) * (static_cast<double>(level(bits, p)) / top);
+  return range.lo + (range.hi - range.lo) * (static_cast<double>(level(bits, p)) / static_cast<double>(steps));
 }
 
 std::vector<double> Encoding::decode(std::span<const std::uint8_t> bits) const {

@@ -44,8 +44,10 @@ Encoding make_encoding(const Config& config, const Task& task) {
   ranges.threshold = interval_from(config, "encoding.threshold_range");
   ranges.weight = interval_from(config, "encoding.weight_range");
   ranges.input_weight = interval_from(config, "encoding.input_weight_range");
+  // The schema allows only "gaucsd" and "inclusive".
+  const Grid grid = config.get_string("encoding.grid") == "inclusive" ? Grid::Inclusive : Grid::GAucsd;
   return Encoding(task.parameters(), static_cast<int>(config.get_int("encoding.bits_per_parameter")),
-                  ranges);
+                  ranges, grid);
 }
 
 }  // namespace evodyn
