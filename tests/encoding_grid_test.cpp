@@ -139,10 +139,13 @@ TEST(GridKey, ASavedConfigWithoutItWasEvolvedOnTheInclusiveGrid) {
   nlohmann::json saved = Config::load_file(EVODYN_SOURCE_DIR "/configs/dejong_f1.toml").to_json();
   EXPECT_EQ(Config::from_json(saved, "new.json").get_string("encoding.grid"), "gaucsd");
   EXPECT_TRUE(Config::from_json(saved, "new.json").legacy_keys().empty());
-  saved.erase("encoding.grid");
+  for (const char* key : {"encoding.grid", "ga.dpe_counts", "ga.elite_slot", "ga.stop_check"}) saved.erase(key);
   const Config old = Config::from_json(saved, "old.json");
   EXPECT_EQ(old.get_string("encoding.grid"), "inclusive");
-  EXPECT_EQ(old.legacy_keys(), std::vector<std::string>{"encoding.grid"});
+  EXPECT_EQ(old.get_string("ga.dpe_counts"), "real");
+  EXPECT_EQ(old.get_string("ga.elite_slot"), "random");
+  EXPECT_EQ(old.get_string("ga.stop_check"), "generation");
+  EXPECT_EQ(old.legacy_keys().size(), 4u);
   const auto task = make_task(old);
   EXPECT_EQ(make_encoding(old, *task).grid(), Grid::Inclusive);
 }

@@ -22,6 +22,7 @@ Config small_experiment() {
   c.set_from_string("task.diverge_above=14");  // the top level of parameter 0 blows up
   c.set_from_string("ga.population_size=30");
   c.set_from_string("ga.total_trials=750");
+  c.set_from_string("ga.report_interval=30");  // a report every generation: the budget is met exactly
   c.set_from_string("ga.mutation_rate=0.01");
   c.set_from_string("ga.dpe_time_constant=2");
   c.set_from_string("ga.maximum_bias=1");

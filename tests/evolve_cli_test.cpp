@@ -52,9 +52,10 @@ TEST_F(EvolveCli, WritesTheRunFolderAndASummaryWithSelectedAndRescoredBest) {
   const std::string log = evodyn::read_file(root_ / "run" / "log.csv");
   EXPECT_EQ(log.substr(0, log.find('\n')),
             "generation,trials,evaluated,best,mean,std,best_ever,bias,converged,dpe_zooms,diverged,seconds");
-  // The budget rule: the run stops at the first generation boundary at or past the budget.
+  // The budget rule (GAucsd's reports, every 64 trials for a budget of 600): the run stops at the
+  // first generation boundary at or past the first report at or past the budget, 640.
   const auto result = nlohmann::json::parse(evodyn::read_file(root_ / "run" / "result.json"));
-  EXPECT_EQ(result["trials"], 600);
+  EXPECT_EQ(result["trials"], 660);
   // best.json is the saved structure with the lowest mean over fresh draws, not the luckiest draw.
   const auto means = result["best"]["candidate_means"].get<std::vector<double>>();
   ASSERT_EQ(means.size(), 10u);

@@ -26,6 +26,24 @@ TEST(DpeDecision, ZoomsWhereThePopulationHasLeft) {
   EXPECT_EQ(ga::dpe_decision({470, 30, 20}, few), 'M');
 }
 
+TEST(DpeDecision, GAucsdTruncatesTheCountsAndTakesTopZeroFromTopOne) {
+  const DpeCounts c = ga::truncated_dpe_counts({48.9, 451.1, 250.7}, 500);
+  EXPECT_EQ(c.top_one, 48.0);
+  EXPECT_EQ(c.top_zero, 453.0);  // 500 - 48 + 1
+  EXPECT_EQ(c.second_zero, 250.0);
+  // GAucsd's few for population 500 and threshold 0.9: (1 - 0.9) * 500 = 49.999..., truncated.
+  const double few = std::trunc((1.0 - 0.9) * 500);
+  EXPECT_EQ(few, 49.0);
+  // 48.9 holders of the top bit zoom into the lower half; 48.9 holders of top bit 0 do not
+  // zoom into the upper (500 - 451 + 1 = 50), though real counts treat the two alike.
+  EXPECT_EQ(ga::dpe_decision(ga::truncated_dpe_counts({48.9, 451.1, 250}, 500), few), 'L');
+  EXPECT_EQ(ga::dpe_decision(ga::truncated_dpe_counts({451.1, 48.9, 250}, 500), few), 0);
+  EXPECT_EQ(ga::dpe_decision({451.1, 48.9, 250}, (1.0 - 0.9) * 500), 'U');
+  EXPECT_EQ(ga::dpe_decision(ga::truncated_dpe_counts({453.0, 47.0, 250}, 500), few), 'U');
+  // The middle wins against the truncated minority: 47.9 -> 47 < 48 (the lower half's 48.2 -> 48).
+  EXPECT_EQ(ga::dpe_decision(ga::truncated_dpe_counts({48.2, 451.8, 47.9}, 500), few), 'M');
+}
+
 TEST(DpeSmoothing, IsAnExponentialAverageWithTheTimeConstantInGenerations) {
   DpeCounts smoothed{250, 250, 250};
   ga::smooth_dpe_counts(smoothed, {0, 500, 100}, 25.0);
@@ -175,8 +193,9 @@ TEST(DpeZoomGenome, EveryNewLevelIsReachableFromTheOldHalf) {
 // whose parameter 0 sits in one region, with everything else random.
 struct FrozenPopulation {
   GeneticAlgorithm ga;
-  explicit FrozenPopulation(std::uint32_t first_level, std::uint32_t level_count)
-      : ga(settings(), Encoding({{"a", ParamKind::Weight}, {"b", ParamKind::Weight}}, 4, KindRanges{}, Grid::GAucsd), 17) {
+  FrozenPopulation(std::uint32_t first_level, std::uint32_t level_count, DpeCounting counting = DpeCounting::Integer)
+      : ga(settings(counting), Encoding({{"a", ParamKind::Weight}, {"b", ParamKind::Weight}}, 4, KindRanges{}, Grid::GAucsd),
+           17) {
     nlohmann::json state = ga.save_state();
     Rng rng(99);
     for (auto& genome : state["population"]) {
@@ -189,8 +208,9 @@ struct FrozenPopulation {
     }
     ga.restore_state(state);
   }
-  static GaSettings settings() {
+  static GaSettings settings(DpeCounting counting) {
     GaSettings s;
+    s.dpe_counts = counting;
     s.population_size = 500;
     s.mode = SearchMode::SelectionOnly;
     s.elitism = false;
@@ -199,35 +219,54 @@ struct FrozenPopulation {
     s.convergence_threshold = 0.9;
     return s;
   }
-  // Runs generations with equal errors until the first zoom; returns it.
+  // Runs generations with equal errors until the first zoom; returns it. `before` keeps
+  // the population and encoding the zooming generation started from.
   std::vector<DpeZoom> run_until_zoom(int max_generations) {
     for (int g = 0; g < max_generations; ++g) {
       const auto indices = ga.needs_evaluation();
       const std::vector<double> errors(indices.size(), 1.0);
       ga.record(indices, errors, 0);
+      before = {ga.population(), ga.encoding()};
       auto zooms = ga.advance();
       if (!zooms.empty()) return zooms;
     }
     return {};
   }
+  // Parameter 0's values in the population, sorted; `low_bit_cleared` reads each genome as if
+  // DPE's random new lowest bit had come out 0 (the new bit only refines the old value).
+  static std::vector<double> values(const std::vector<Bits>& population, const Encoding& encoding,
+                                    bool low_bit_cleared) {
+    std::vector<double> out;
+    for (Bits genome : population) {
+      if (low_bit_cleared) encoding.set_level(genome, 0, encoding.level(genome, 0) & ~1u);
+      out.push_back(encoding.value(genome, 0));
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+  std::pair<std::vector<Bits>, Encoding> before;
 };
 
 struct ZoomCase {
   std::uint32_t first_level, level_count;
   char half;
   double lo, hi;
+  DpeCounting counting;
+  std::int64_t generation;
 };
 
 class DpeInTheGa : public testing::TestWithParam<ZoomCase> {};
 
 TEST_P(DpeInTheGa, ZoomsAfterTheSmoothedCountFallsBelowFewAndRemapsEveryone) {
   const ZoomCase c = GetParam();
-  FrozenPopulation frozen(c.first_level, c.level_count);
+  FrozenPopulation frozen(c.first_level, c.level_count, c.counting);
   const auto zooms = frozen.run_until_zoom(100);
   ASSERT_EQ(zooms.size(), 1u);
-  // Counts start at popsize / 2 = 250 and decay by 1 - 1/25 per generation when
-  // nobody holds the bit: 250 * 0.96^k < few = 50 first at k = 40.
-  EXPECT_EQ(zooms[0].generation, 40);
+  // Counts start at popsize / 2 = 250 and decay by 1 - 1/25 per generation when nobody
+  // holds the bit: 250 * 0.96^k is below few = 49.99... first at k = 40 (48.8). GAucsd
+  // truncates few to 49 and reads the top-zero count as 500 - trunc(top-one) + 1, which
+  // falls below 49 only at k = 41 (top-one 453.1): its upper half zooms a generation later.
+  EXPECT_EQ(zooms[0].generation, c.generation);
   EXPECT_EQ(zooms[0].parameter, 0u);
   EXPECT_EQ(zooms[0].name, "a");
   EXPECT_EQ(zooms[0].half, c.half);
@@ -243,11 +282,20 @@ TEST_P(DpeInTheGa, ZoomsAfterTheSmoothedCountFallsBelowFewAndRemapsEveryone) {
   std::vector<int> used(16, 0);
   for (const Bits& genome : frozen.ga.population()) used[frozen.ga.encoding().level(genome, 0)] = 1;
   EXPECT_EQ(std::count(used.begin(), used.end(), 1), 16);
+  // On GAucsd's grid the half kept is exactly the old region, so every genome keeps its value
+  // up to the new bit (selection alone only reorders the population).
+  EXPECT_EQ(FrozenPopulation::values(frozen.ga.population(), frozen.ga.encoding(), true),
+            FrozenPopulation::values(frozen.before.first, frozen.before.second, false));
 }
 
-INSTANTIATE_TEST_SUITE_P(Halves, DpeInTheGa,
-                         testing::Values(ZoomCase{0, 8, 'L', -16.0, 0.0}, ZoomCase{8, 8, 'U', 0.0, 16.0},
-                                         ZoomCase{4, 8, 'M', -8.0, 8.0}));
+INSTANTIATE_TEST_SUITE_P(
+    Halves, DpeInTheGa,
+    testing::Values(ZoomCase{0, 8, 'L', -16.0, 0.0, DpeCounting::Integer, 40},
+                    ZoomCase{8, 8, 'U', 0.0, 16.0, DpeCounting::Integer, 41},
+                    ZoomCase{4, 8, 'M', -8.0, 8.0, DpeCounting::Integer, 40},
+                    ZoomCase{0, 8, 'L', -16.0, 0.0, DpeCounting::Real, 40},
+                    ZoomCase{8, 8, 'U', 0.0, 16.0, DpeCounting::Real, 40},
+                    ZoomCase{4, 8, 'M', -8.0, 8.0, DpeCounting::Real, 40}));
 
 TEST(DpeInTheGaNoZoom, AnEvenlySpreadPopulationNeverZooms) {
   FrozenPopulation frozen(0, 16);

@@ -8,6 +8,7 @@
 
 #include "evodyn/error.hpp"
 #include "evodyn/ga.hpp"
+#include "evodyn/ga/reports.hpp"
 #include "evodyn/task.hpp"
 
 namespace evodyn {
@@ -53,14 +54,35 @@ GaSettings small_settings() {
   return s;
 }
 
-TEST(GaRun, ThePaperBudgetIsExactlyNinetySixGenerationsOfFiveHundred) {
+TEST(GaRun, GAucsdSpendsThePaperBudgetAtTheFirstReportPastIt) {
   GaSettings s;  // the Appendix: 48,000 trials, population 500, options cela
   s.maximum_bias = 1.0;
+  GeneticAlgorithm ga(s, weights(24), 1);
+  // GAucsd's default reports for 48,000 trials come every 1,300; the first at or past the
+  // budget, at 48,100, falls due at the boundary of 48,500 trials: 97 generations.
+  EXPECT_EQ(ga.settings().report_interval, 1300);
+  EXPECT_EQ(run(ga, noisy_ones, 1), 97);
+  EXPECT_EQ(ga.trials(), 48500);
+  EXPECT_NE(ga.stop_reason().find("trial budget"), std::string::npos) << ga.stop_reason();
+}
+
+TEST(GaRun, CheckedEveryGenerationThePaperBudgetIsExactlyNinetySixGenerationsOfFiveHundred) {
+  GaSettings s;
+  s.maximum_bias = 1.0;
+  s.stop_check = StopCheck::Generation;
   GeneticAlgorithm ga(s, weights(24), 1);
   EXPECT_EQ(run(ga, noisy_ones, 1), 96);
   EXPECT_EQ(ga.trials(), 48000);
   EXPECT_EQ(ga.stats().generation, 95);
   EXPECT_NE(ga.stop_reason().find("trial budget"), std::string::npos) << ga.stop_reason();
+}
+
+TEST(GaRun, GAucsdsDefaultReportIntervalIsTheRoundedSquareOfTheBudgetsCubeRoot) {
+  EXPECT_EQ(ga::default_report_interval(48000), 1300);   // 36^2 = 1296
+  EXPECT_EQ(ga::default_report_interval(100000), 2100);  // 46^2 = 2116
+  EXPECT_EQ(ga::default_report_interval(80000), 1800);   // 43^2 = 1849
+  EXPECT_EQ(ga::default_report_interval(10000), 480);    // 22^2 = 484
+  EXPECT_EQ(ga::default_report_interval(600), 64);       // 8^2, two digits already
 }
 
 TEST(GaRun, StatisticsDescribeTheRecordedGeneration) {
@@ -158,6 +180,32 @@ TEST(GaRun, ElitismKeepsThePreviousBest) {
   }
 }
 
+TEST(GaRun, TheLostEliteReplacesTheLastMemberAsInGAucsd) {
+  // Mutation 0.1 on 32 bits loses the previous best almost every generation, so elitism
+  // puts it back: always into the last slot, or into a random one.
+  auto last_slot_hits = [](EliteSlot slot) {
+    GaSettings s = small_settings();
+    s.mutation_rate = 0.1;
+    s.dpe = false;
+    s.elite_slot = slot;
+    GeneticAlgorithm ga(s, weights(8), 11);
+    int hits = 0;
+    for (int g = 0; g < 20; ++g) {
+      evaluate(ga, ones, 11);
+      const auto& pop = ga.population();
+      Rng unused;
+      const Bits best = *std::min_element(pop.begin(), pop.end(), [&](const Bits& a, const Bits& b) {
+        return ones(a, unused) < ones(b, unused);
+      });
+      ga.advance();
+      hits += ga.population().back() == best;
+    }
+    return hits;
+  };
+  EXPECT_GE(last_slot_hits(EliteSlot::Last), 18);
+  EXPECT_LE(last_slot_hits(EliteSlot::Random), 3);
+}
+
 TEST(GaRun, AGenerationGapCarriesTheRestOverUnchanged) {
   GaSettings s = small_settings();
   s.generation_gap = 0.5;
@@ -207,6 +255,25 @@ TEST(GaRun, StopsAtMaximumBiasOnlyWithConvergenceStatistics) {
   EXPECT_EQ(run(without_c, noisy_ones, 17), 200);
 }
 
+TEST(GaRun, UnderGAucsdsReportsTheBiasRuleWaitsForAReport) {
+  GaSettings s = small_settings();
+  s.mode = SearchMode::SelectionOnly;
+  s.total_trials = 60 * 200;
+  s.dpe = false;
+  s.maximum_bias = 0.95;
+  s.report_interval = 60 * 7;  // a report every seventh generation
+  GeneticAlgorithm reported(s, weights(6), 17);
+  const int at_reports = run(reported, noisy_ones, 17);
+  EXPECT_NE(reported.stop_reason().find("bias"), std::string::npos) << reported.stop_reason();
+  EXPECT_EQ(at_reports % 7, 0) << at_reports;
+
+  s.stop_check = StopCheck::Generation;
+  GeneticAlgorithm every(s, weights(6), 17);
+  const int at_once = run(every, noisy_ones, 17);
+  EXPECT_LT(at_once, at_reports) << "the same run, stopped as soon as the bias was reached";
+  EXPECT_GT(at_once, at_reports - 7);
+}
+
 TEST(GaRun, StopsAtMaxConvergenceBits) {
   GaSettings s = small_settings();
   s.total_trials = 60 * 200;
@@ -225,19 +292,19 @@ TEST(GaRun, ContinuesBitIdenticallyAfterSaveAndRestore) {
     return ones(b, copy) + 0.1 * copy.normal();
   };
   GeneticAlgorithm straight(s, weights(6), 21);
-  for (int g = 0; g < 10; ++g) {
+  for (int g = 0; g < 16; ++g) {
     evaluate(straight, down_to_zero, 21);
     straight.advance();
   }
   GeneticAlgorithm first_half(s, weights(6), 21);
-  for (int g = 0; g < 5; ++g) {
+  for (int g = 0; g < 8; ++g) {
     evaluate(first_half, down_to_zero, 21);
     first_half.advance();
   }
   const auto text = first_half.save_state().dump();
   GeneticAlgorithm resumed(s, weights(6), 12345);  // a different seed: the state must carry the RNG
   resumed.restore_state(nlohmann::json::parse(text));
-  for (int g = 0; g < 5; ++g) {
+  for (int g = 0; g < 8; ++g) {
     evaluate(resumed, down_to_zero, 21);
     resumed.advance();
   }

@@ -93,6 +93,7 @@ TEST_F(MujocoDivergence, ARunWithDivergingGenomesCompletesAndLogsThem) {
   evodyn::Config c = config();
   c.set("ga.total_trials", std::int64_t{60});
   c.set("ga.population_size", std::int64_t{20});
+  c.set("ga.report_interval", std::int64_t{20});  // a report every generation: the budget is met exactly
   c.set("run.rescore_draws", std::int64_t{2});
   const evodyn::RunSummary s = evodyn::start_run(c, root_ / "run", {.threads = 2});
   EXPECT_TRUE(s.finished);

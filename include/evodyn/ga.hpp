@@ -19,6 +19,11 @@ namespace evodyn {
 
 enum class SearchMode { Standard, RandomSampling, SelectionOnly, CrossoverOnly, MutationOnly };
 
+// The places where GAucsd's behaviour is one choice among others; the first of each is GAucsd's.
+enum class DpeCounting { Integer, Real };   // how DPE's smoothed counts meet the threshold
+enum class EliteSlot { Last, Random };      // which member the lost previous best replaces
+enum class StopCheck { Report, Generation };  // when the budget and the stopping rules are checked
+
 struct GaSettings {
   std::int64_t population_size = 500;
   std::int64_t total_trials = 48000;
@@ -38,6 +43,10 @@ struct GaSettings {
   bool dpe = true;
   double dpe_time_constant = 25.0;
   SearchMode mode = SearchMode::Standard;
+  DpeCounting dpe_counts = DpeCounting::Integer;
+  EliteSlot elite_slot = EliteSlot::Last;
+  StopCheck stop_check = StopCheck::Report;
+  std::int64_t report_interval = 0;  // trials; 0: GAucsd's setup default for total_trials
 
   static GaSettings from_config(const Config& config);
 };
@@ -88,7 +97,8 @@ class GeneticAlgorithm {
   void record(std::span<const std::size_t> indices, std::span<const double> errors, std::int64_t diverged);
   const GenerationStats& stats() const { return stats_; }
 
-  // True when the budget is spent or a stopping rule fired; reason says which.
+  // True when the budget is spent or a stopping rule fired at a check (every generation, or
+  // GAucsd's reports); reason says which.
   bool finished() const;
   std::string stop_reason() const;
 

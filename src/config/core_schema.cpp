@@ -1,6 +1,6 @@
 // The keys every experiment has. Names follow GAucsd's parameter file where one
 // exists; defaults are the paper's Appendix settings for chemotaxis, and GAucsd's own
-// decoding. Keys added after runs were first saved carry the
+// behaviour where evodyn offers another. Keys added after runs were first saved carry the
 // value those runs were made under (their legacy value).
 #include "evodyn/config.hpp"
 
@@ -12,7 +12,7 @@ Schema core_schema() {
   Schema s;
   s.add({"task.name", T::String, std::string(), "Task kind (evodyn info --tasks lists them)"});
 
-  s.add({"ga.total_trials", T::Int, std::int64_t{48000}, "Evaluation budget; the run stops at the first generation boundary at or past it", 1, 1e12});
+  s.add({"ga.total_trials", T::Int, std::int64_t{48000}, "Evaluation budget; the run stops at the first check (ga.stop_check) at or past it", 1, 1e12});
   s.add({"ga.population_size", T::Int, std::int64_t{500}, "Population size", 2, 1e7});
   s.add({"ga.crossover_rate", T::Double, 0.6, "Fraction of the mating pool crossed, in adjacent pairs (two-point)", 0, 1});
   s.add({"ga.mutation_rate", T::Double, 0.0002, "Per-bit flip probability", 0, 1});
@@ -29,6 +29,22 @@ Schema core_schema() {
   s.add({"ga.dpe_time_constant", T::Double, 25.0, "Smoothing time constant of the DPE bit counts, in generations", 1, inf});
   s.add({"ga.mode", T::String, std::string("standard"), "Search mode of the paper's section 4",
          -inf, inf, {"standard", "random", "selection", "crossover", "mutation"}});
+  s.add({"ga.dpe_counts", T::String, std::string("integer"),
+         "How DPE compares its smoothed bit counts with the threshold: integer (GAucsd: truncated, the "
+         "top-zero count taken as N - top-one + 1) or real (the same test for both halves)",
+         -inf, inf, {"integer", "real"}, std::nullopt, Value{std::string("real")}});
+  s.add({"ga.elite_slot", T::String, std::string("last"),
+         "Which member of the new generation the lost previous best replaces (option e): last (GAucsd) or random",
+         -inf, inf, {"last", "random"}, std::nullopt, Value{std::string("random")}});
+  s.add({"ga.stop_check", T::String, std::string("report"),
+         "When the budget and the stopping rules are checked: report (GAucsd, with option c: at the first "
+         "generation boundary at or past each report, the budget at the first report at or past it) or "
+         "generation (every generation boundary)",
+         -inf, inf, {"report", "generation"}, std::nullopt, Value{std::string("generation")}});
+  s.add({"ga.report_interval", T::Int, std::int64_t{0},
+         "Trials between reports (ga.stop_check = report); 0: GAucsd's setup default for the budget, "
+         "(floor(cbrt(total_trials) + 0.5))^2 to two significant digits (1300 for 48000)", 0, 1e12});
+
   s.add({"encoding.bits_per_parameter", T::Int, std::int64_t{4}, "Bits per parameter, Gray-coded", 2, 30});
   s.add({"encoding.grid", T::String, std::string("gaucsd"),
          "Values of a parameter's 2^n levels: gaucsd lo + (hi - lo) * level / 2^n (GAucsd; hi is never reached), "

@@ -1,5 +1,7 @@
 #include "evodyn/ga/dpe.hpp"
 
+#include <cmath>
+
 #include "evodyn/error.hpp"
 
 namespace evodyn::ga {
@@ -21,6 +23,11 @@ void smooth_dpe_counts(DpeCounts& smoothed, const DpeCounts& count, double tau) 
   smoothed.top_one = smoothed.top_one * keep + count.top_one / tau;
   smoothed.top_zero = smoothed.top_zero * keep + count.top_zero / tau;
   smoothed.second_zero = smoothed.second_zero * keep + count.second_zero / tau;
+}
+
+DpeCounts truncated_dpe_counts(const DpeCounts& smoothed, std::int64_t population_size) {
+  const double one = std::trunc(smoothed.top_one);
+  return {one, static_cast<double>(population_size) - one + 1.0, std::trunc(smoothed.second_zero)};
 }
 
 char dpe_decision(const DpeCounts& smoothed, double few) {

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "evodyn/error.hpp"
 #include "evodyn/ga.hpp"
 #include "evodyn/ga/convergence.hpp"
 #include "evodyn/ga/dpe.hpp"
 #include "evodyn/ga/operators.hpp"
+#include "evodyn/ga/reports.hpp"
 #include "evodyn/ga/saved_structures.hpp"
 #include "evodyn/ga/selection.hpp"
 
@@ -31,6 +33,7 @@ GeneticAlgorithm::GeneticAlgorithm(GaSettings settings, Encoding encoding, std::
   if (encoding_.bit_count() == 0) throw Error("GA: the task has no parameters to evolve");
   if (settings_.dpe && !(settings_.dpe_time_constant >= 1.0))
     throw Error("ga.dpe_time_constant: must be >= 1 generation");
+  if (settings_.report_interval == 0) settings_.report_interval = ga::default_report_interval(settings_.total_trials);
   const auto n = static_cast<std::size_t>(settings_.population_size);
   population_.assign(n, Bits(encoding_.bit_count()));
   for (Bits& genome : population_) ga::randomize(genome, rng_);
@@ -117,13 +120,21 @@ void GeneticAlgorithm::record(std::span<const std::size_t> indices, std::span<co
 }
 
 std::string GeneticAlgorithm::stop_reason() const {
-  if (trials_ >= settings_.total_trials)
-    return "trial budget spent (" + std::to_string(trials_) + " trials)";
-  if (settings_.convergence_stats && stats_.trials > 0 && stats_.bias >= settings_.maximum_bias)
-    return "population converged (bias " + std::to_string(stats_.bias) + ")";
-  if (settings_.convergence_stats && settings_.max_convergence > 0 &&
-      stats_.converged >= settings_.max_convergence)
-    return std::to_string(stats_.converged) + " bits converged";
+  // Under GAucsd's reports (with option c, as in GAucsd) the budget and the convergence rules
+  // wait for a report, and the budget is held against the report's trial count.
+  std::optional<std::int64_t> counted = trials_;
+  if (settings_.stop_check == StopCheck::Report && settings_.convergence_stats)
+    counted = ga::report_reached(trials_ - stats_.evaluated, trials_, settings_.report_interval);
+  if (counted) {
+    if (*counted >= settings_.total_trials)
+      return "trial budget spent (" + std::to_string(trials_) + " trials)";
+    if (settings_.convergence_stats && stats_.trials > 0 && stats_.bias >= settings_.maximum_bias)
+      return "population converged (bias " + std::to_string(stats_.bias) + ")";
+    if (settings_.convergence_stats && settings_.max_convergence > 0 &&
+        stats_.converged >= settings_.max_convergence)
+      return std::to_string(stats_.converged) + " bits converged";
+  }
+  // A generation that evaluates nothing adds no trials, so this rule cannot wait for a report.
   if (settings_.max_gens_without_eval > 0 && gens_without_eval_ >= settings_.max_gens_without_eval)
     return std::to_string(gens_without_eval_) + " generations without a new evaluation";
   return {};
@@ -187,7 +198,9 @@ void GeneticAlgorithm::apply_elitism() {
   const auto best = static_cast<std::size_t>(std::min_element(errors_.begin(), errors_.end()) - errors_.begin());
   const Bits& elite = population_[best];
   if (std::find(next_.begin(), next_.end(), elite) != next_.end()) return;
-  const std::size_t slot = rng_.below(next_.size());
+  // GAucsd's elitist.c takes the last member; the mating pool is shuffled, so either way
+  // the elite replaces an arbitrary offspring.
+  const std::size_t slot = settings_.elite_slot == EliteSlot::Last ? next_.size() - 1 : rng_.below(next_.size());
   next_[slot] = elite;
   next_errors_[slot] = errors_[best];
   next_evaluated_[slot] = evaluated_[best];
@@ -200,7 +213,9 @@ std::vector<DpeZoom> GeneticAlgorithm::dynamic_parameter_encoding() {
   for (std::size_t p = 0; p < encoding_.param_count(); ++p) {
     ga::DpeCounts smoothed{dpe_top_one_[p], dpe_top_zero_[p], dpe_second_zero_[p]};
     ga::smooth_dpe_counts(smoothed, ga::count_dpe_bits(population_, p, bits), settings_.dpe_time_constant);
-    const char half = ga::dpe_decision(smoothed, few);
+    const char half = settings_.dpe_counts == DpeCounting::Real
+                          ? ga::dpe_decision(smoothed, few)
+                          : ga::dpe_decision(ga::truncated_dpe_counts(smoothed, settings_.population_size), std::trunc(few));
     if (half != 0) {
       Interval& interval = encoding_.intervals()[p];
       const Interval before = interval;

@@ -1,19 +1,21 @@
 // GaSettings from the ga.* keys of src/config/core_schema.cpp (the schema has
 // already checked types and bounds; here only what it cannot express).
+#include <initializer_list>
+#include <utility>
+
 #include "evodyn/error.hpp"
 #include "evodyn/ga.hpp"
 
 namespace evodyn {
 namespace {
 
-SearchMode mode_from(const Config& config) {
-  const std::string& mode = config.get_string("ga.mode");
-  if (mode == "standard") return SearchMode::Standard;
-  if (mode == "random") return SearchMode::RandomSampling;
-  if (mode == "selection") return SearchMode::SelectionOnly;
-  if (mode == "crossover") return SearchMode::CrossoverOnly;
-  if (mode == "mutation") return SearchMode::MutationOnly;
-  throw Error(config.source() + ": ga.mode: unknown mode '" + mode + "'");
+// The enumerator a string key names (the schema already limits it to these names).
+template <typename E>
+E choice(const Config& config, const std::string& key, std::initializer_list<std::pair<const char*, E>> names) {
+  const std::string& value = config.get_string(key);
+  for (const auto& [name, e] : names)
+    if (value == name) return e;
+  throw Error(config.source() + ": " + key + ": unknown value '" + value + "'");
 }
 
 }  // namespace
@@ -33,7 +35,16 @@ GaSettings GaSettings::from_config(const Config& config) {
   s.convergence_threshold = config.get_double("ga.convergence_threshold");
   s.dpe = config.get_bool("ga.dpe");
   s.dpe_time_constant = config.get_double("ga.dpe_time_constant");
-  s.mode = mode_from(config);
+  s.mode = choice<SearchMode>(config, "ga.mode",
+                              {{"standard", SearchMode::Standard}, {"random", SearchMode::RandomSampling},
+                               {"selection", SearchMode::SelectionOnly}, {"crossover", SearchMode::CrossoverOnly},
+                               {"mutation", SearchMode::MutationOnly}});
+  s.dpe_counts = choice<DpeCounting>(config, "ga.dpe_counts",
+                                     {{"integer", DpeCounting::Integer}, {"real", DpeCounting::Real}});
+  s.elite_slot = choice<EliteSlot>(config, "ga.elite_slot", {{"last", EliteSlot::Last}, {"random", EliteSlot::Random}});
+  s.stop_check = choice<StopCheck>(config, "ga.stop_check",
+                                   {{"report", StopCheck::Report}, {"generation", StopCheck::Generation}});
+  s.report_interval = config.get_int("ga.report_interval");
 
   s.convergence_stats = s.elitism = s.log = s.evaluate_all = false;
   for (char letter : config.get_string("ga.options")) {
