@@ -1,8 +1,9 @@
-// evodyn info: what an experiment is (task, parameter and bit counts, GA settings),
-// the keys a config may hold, and the known tasks.
+// evodyn info: what an experiment is (task, parameter and bit counts, GA settings), from a
+// config or from the config a genome was evolved under; the keys a config may hold; the tasks.
 #include <iostream>
 
 #include "command.hpp"
+#include "evodyn/genome_file.hpp"
 #include "evodyn/task.hpp"
 
 namespace evodyn::cli {
@@ -27,24 +28,30 @@ nlohmann::json describe(const Config& config) {
   nlohmann::json names = nlohmann::json::array();
   for (const auto& p : encoding.params()) names.push_back({{"name", p.name}, {"kind", to_string(p.kind)}});
   j["parameter_list"] = names;
+  // A genome saved before a key existed was evolved under the key's legacy value.
+  if (!config.legacy_keys().empty()) j["legacy_keys"] = config.legacy_keys();
   return j;
 }
 
+std::string dumped(const Value& value) {
+  return std::visit([](const auto& v) { return nlohmann::json(v).dump(); }, value);
+}
+
 void print_keys(const Schema& schema) {
-  for (const auto& spec : schema.keys()) {
-    std::cout << spec.key << " = ";
-    std::visit([](const auto& v) { std::cout << nlohmann::json(v).dump(); }, spec.default_value);
-    std::cout << "\n    " << spec.doc << "\n";
-  }
+  for (const auto& spec : schema.keys())
+    std::cout << spec.key << " = " << dumped(spec.default_value) << "\n    " << spec.doc << "\n";
 }
 
 CommandRegistrar registrar{"info", "Describe an experiment, the config keys, or the tasks", [](CLI::App& app) {
   struct Options {
     ExperimentOptions experiment;
+    std::string genome;
     bool json = false, keys = false, tasks = false;
   };
   auto options = std::make_shared<Options>();
   options->experiment.add_to(app, false);
+  app.add_option("--genome", options->genome, "Describe the experiment a genome file (best.json) was evolved in")
+      ->excludes("--config");
   app.add_flag("--json", options->json, "Print as JSON");
   app.add_flag("--keys", options->keys, "List every config key with its default (of --config's task if given)");
   app.add_flag("--tasks", options->tasks, "List the task kinds");
@@ -53,12 +60,14 @@ CommandRegistrar registrar{"info", "Describe an experiment, the config keys, or 
       for (const auto& kind : task_kinds()) std::cout << kind.name << "  " << kind.summary << "\n";
       return 0;
     }
-    if (options->keys && options->experiment.config_path.empty()) {
+    const bool described = !options->experiment.config_path.empty() || !options->genome.empty();
+    if (options->keys && !described) {
       print_keys(core_schema());
       return 0;
     }
-    if (options->experiment.config_path.empty()) throw Error("info: give --config FILE, --keys or --tasks");
-    const Config config = options->experiment.load();
+    if (!described) throw Error("info: give --config FILE, --genome FILE, --keys or --tasks");
+    Config config = options->genome.empty() ? options->experiment.load() : read_genome_file(options->genome).config;
+    if (!options->genome.empty()) options->experiment.apply_overrides(config);
     if (options->keys) {
       print_keys(config.schema());
       return 0;
@@ -75,6 +84,10 @@ CommandRegistrar registrar{"info", "Describe an experiment, the config keys, or 
       if (j.contains(group))
         for (const auto& [key, value] : j[group].items())
           std::cout << section << "." << key << " = " << value.dump() << "\n";
+    for (const auto& key : config.legacy_keys())
+      std::cout << "note: " << options->genome << " names no " << key << " (saved before the key existed), so it"
+                << " is read as evolved, with " << key << " = " << dumped(*config.schema().find(key)->legacy_value)
+                << "\n";
     return 0;
   });
 }};
