@@ -9,9 +9,12 @@
 #
 # Environment: EVODYN (the CLI, default build/bin/evodyn), OUT (runs folder, default
 # runs/chemotaxis_acceptance), SEEDS (default "1 2 3 4 5"), THREADS (default 2).
-# A seed whose run folder already holds result.json is analysed, not re-run. Folders are named
-# like experiments/reproduce.py's (chemotaxis_standard-seedN): with OUT=experiments/runs/paper
-# the reproduction's three standard runs are seeds 1-3 of this acceptance, and the reverse.
+# A seed whose run folder already holds result.json, made with today's config and body, is
+# analysed, not re-run; one made otherwise (say before the config's encoding.grid existed) is moved
+# aside to FOLDER.superseded and run again, by the reproduction's rule (experiments/run_is_current.py).
+# Folders are named like experiments/reproduce.py's (chemotaxis_standard-seedN): with
+# OUT=experiments/runs/paper the reproduction's three standard runs are seeds 1-3 of this
+# acceptance, and the reverse.
 set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -26,8 +29,15 @@ passed=0
 total=0
 for seed in $seeds; do
   run="$out/chemotaxis_standard-seed$seed"
+  options=(--config "$repo/configs/chemotaxis.toml" --seed "$seed")
+  if [[ -f "$run/result.json" ]] &&
+     ! python3 "$repo/experiments/run_is_current.py" --evodyn "$evodyn" "$run" -- "${options[@]}"; then
+    echo "$run: made with another config or body; moved to $run.superseded" >&2
+    rm -rf "$run.superseded"
+    mv "$run" "$run.superseded"
+  fi
   if [[ ! -f "$run/result.json" ]]; then
-    "$evodyn" evolve --config "$repo/configs/chemotaxis.toml" --seed "$seed" --threads "$threads" --out "$run" --quiet
+    "$evodyn" evolve "${options[@]}" --threads "$threads" --out "$run" --quiet
   fi
   "$evodyn" analyze behavior --genome "$run/best.json" --starts 100 --seed 1000 --json > "$run/behavior.json"
   "$evodyn" score --genome "$run/best.json" --draws 100 --seed 1000 --threads "$threads" --json > "$run/score.json"

@@ -13,7 +13,10 @@
 # Defaults are the paper's budgets (80,000 trials per leg run, 100,000 per hexapod run,
 # population 500); smaller budgets for a look:
 #   SEEDS="1 2" LEG_TRIALS=10000 WALKER_TRIALS=20000 POP=100 experiments/walker_acceptance.sh
-# Finished runs (result.json present) are reused, so the script can be re-run to add seeds.
+# Finished runs (result.json present) made with the same config and body are reused, so the script
+# can be re-run to add seeds; one made otherwise (another budget, another body, or a config from
+# before encoding.grid existed) is moved aside to FOLDER.superseded and run again, by the
+# reproduction's rule (experiments/run_is_current.py).
 # Run folders are named like experiments/reproduce.py's (NAME-seedN): with OUT=experiments/runs/paper
 # and the paper's budgets, the reproduction reuses these runs and these reuse its runs.
 set -euo pipefail
@@ -35,28 +38,19 @@ WALKS=${WALKS:-20}              # walks from fresh starts per controller
 PARTS=${PARTS:-"legs walkers"}  # run only some of the experiments; the table needs both
 mkdir -p "$OUT" "$LEG_OUT" "$MIXED_OUT"
 
-same_body() {  # run folder, config name: was the run made on the body the config names today?
-  local saved current
-  saved=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1])).get("fingerprint", ""))' "$1/checkpoint.json")
-  [[ -z "$saved" ]] && return 0  # a run from before fingerprints cannot tell
-  current=$("$EVODYN" info --config "configs/$2.toml" --json | python3 -c 'import json, sys; print(json.load(sys.stdin)["fingerprint"])')
-  [[ "$saved" == "$current" ]]
-}
-
 evolve() {  # folder of runs, config name, seed, trials
   local dir="$1/$2-seed$3"
   shift
+  local options=(--config "configs/$1.toml" --seed "$2" --set "ga.total_trials=$3" --set "ga.population_size=$POP")
+  [[ -n "$MUTATION" ]] && options+=(--set "ga.mutation_rate=$MUTATION")
   if [[ -f "$dir/result.json" ]]; then
-    same_body "$dir" "$1" && return 0
-    echo "$dir: run on another body; moved to $dir.superseded" >&2
+    python3 experiments/run_is_current.py --evodyn "$EVODYN" "$dir" -- "${options[@]}" && return 0
+    echo "$dir: made with another config or body; moved to $dir.superseded" >&2
     rm -rf "$dir.superseded"
     mv "$dir" "$dir.superseded"
   fi
-  local extra=()
-  [[ -n "$MUTATION" ]] && extra+=(--set "ga.mutation_rate=$MUTATION")
   echo "evolving $1 seed $2 ($3 trials)" >&2
-  "$EVODYN" evolve --config "configs/$1.toml" --seed "$2" --threads "$THREADS" --quiet --out "$dir" \
-    --set "ga.total_trials=$3" --set "ga.population_size=$POP" "${extra[@]}" >&2
+  "$EVODYN" evolve "${options[@]}" --threads "$THREADS" --quiet --out "$dir" >&2
 }
 
 judge() {  # folder of runs, run name, seed: gait of the best genome with and without sensors, as JSON files

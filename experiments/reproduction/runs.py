@@ -50,6 +50,17 @@ def comparable(config):
     return {k: v for k, v in config.items() if k != "run.threads"}
 
 
+def made_as(evodyn, checkpoint, options):
+    """Whether the run that saved `checkpoint` is the one `evodyn evolve` with `options` would
+    make today: the same config (a run saved before a key existed names no such key, so it
+    counts as another config) and the same files read (an edited body or leg controller makes
+    it another experiment; checkpoints from before fingerprints cannot tell, and are trusted)."""
+    info = evodyn.json("info", *options)
+    if comparable(checkpoint.get("config", {})) != comparable(flat_config(info)):
+        return False
+    return not checkpoint.get("fingerprint") or checkpoint["fingerprint"] == info.get("fingerprint", "")
+
+
 class RunFolders:
     def __init__(self, evodyn, runs_dir, threads):
         self.evodyn = evodyn
@@ -63,11 +74,6 @@ class RunFolders:
         sets = [a for assignment in spec.assignments for a in ("--set", assignment)]
         return ["--config", spec.experiment.config, "--seed", spec.seed, *sets]
 
-    def wanted(self, spec):
-        """The config a run of spec would have, and the fingerprint of the files it would read."""
-        info = self.evodyn.json("info", *self.options(spec))
-        return comparable(flat_config(info)), info.get("fingerprint", "")
-
     def state(self, spec):
         """finished, unfinished or absent, for a folder whose config matches; stale otherwise."""
         checkpoint = self.folder(spec) / "checkpoint.json"
@@ -77,12 +83,7 @@ class RunFolders:
             saved = json.loads(checkpoint.read_text())
         except (OSError, json.JSONDecodeError):
             return "stale"
-        config, fingerprint = self.wanted(spec)
-        if comparable(saved.get("config", {})) != config:
-            return "stale"
-        # An edited body or leg controller makes it another experiment. Checkpoints from
-        # before fingerprints cannot tell, and are trusted.
-        if saved.get("fingerprint") and saved["fingerprint"] != fingerprint:
+        if not made_as(self.evodyn, saved, self.options(spec)):
             return "stale"
         finished = saved.get("finished") and (self.folder(spec) / "result.json").exists()
         return "finished" if finished else "unfinished"
