@@ -144,6 +144,7 @@ TEST_F(Robustness, BadSetAssignmentsAreRefusedNamingTheKey) {
       {"ga.population_size=12.5", "ga.population_size"},       // not an integer
       {"ga.mutation_rate=-1", "--set ga.mutation_rate=-1"},   // out of range
       {"encoding.weight_range=[1,2,3]", "encoding.weight_range"},  // list of wrong length
+      {"encoding.grid=exclusive", "encoding.grid"},            // not one of the grids
       {"task.name=dejong_f2", "task.name"},                    // the task is the config's
   };
   for (const auto& [assignment, key] : cases) {
