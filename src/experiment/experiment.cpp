@@ -1,5 +1,6 @@
 #include "evodyn/experiment/experiment.hpp"
 
+#include "choices.hpp"
 #include "evodyn/base/error.hpp"
 #include "evodyn/base/read_file.hpp"
 
@@ -59,7 +60,8 @@ Encoding make_encoding(const Config& config, const std::vector<ParamSpec>& param
   ranges.threshold = interval_from(config, "encoding.threshold_range");
   ranges.weight = interval_from(config, "encoding.weight_range");
   ranges.input_weight = interval_from(config, "encoding.input_weight_range");
-  return Encoding(parameters, static_cast<int>(config.get_int("encoding.bits_per_parameter")), ranges);
+  return Encoding(parameters, static_cast<int>(config.get_int("encoding.bits_per_parameter")), ranges,
+                  choices::value_of(choices::kGrids, config, "encoding.grid"));
 }
 
 TaskModelPtr load_task_model(const Config& config, TaskCatalog catalog) {

@@ -1,38 +1,10 @@
 // GaSettings from the ga.* keys of src/experiment/core_schema.cpp (the schema has
 // already checked types and bounds; here only what it cannot express).
+#include "choices.hpp"
 #include "evodyn/base/error.hpp"
 #include "evodyn/experiment/experiment.hpp"
 
 namespace evodyn {
-namespace {
-
-// ga.mode's words for the search modes of the paper's section 4.
-constexpr std::pair<const char*, SearchMode> kModes[] = {{"standard", SearchMode::Standard},
-                                                         {"random", SearchMode::RandomSampling},
-                                                         {"selection", SearchMode::SelectionOnly},
-                                                         {"crossover", SearchMode::CrossoverOnly},
-                                                         {"mutation", SearchMode::MutationOnly}};
-
-SearchMode mode_from(const Config& config) {
-  const std::string& mode = config.get_string("ga.mode");
-  for (const auto& [name, value] : kModes)
-    if (mode == name) return value;
-  throw Error(config.source() + ": ga.mode: unknown mode '" + mode + "'");
-}
-
-}  // namespace
-
-const char* search_mode_name(SearchMode mode) {
-  for (const auto& [name, value] : kModes)
-    if (mode == value) return name;
-  return "standard";
-}
-
-std::vector<std::string> search_mode_names() {
-  std::vector<std::string> names;
-  for (const auto& entry : kModes) names.emplace_back(entry.first);
-  return names;
-}
 
 GaSettings ga_settings(const Config& config) {
   GaSettings s;
@@ -49,7 +21,11 @@ GaSettings ga_settings(const Config& config) {
   s.convergence_threshold = config.get_double("ga.convergence_threshold");
   s.dpe = config.get_bool("ga.dpe");
   s.dpe_time_constant = config.get_double("ga.dpe_time_constant");
-  s.mode = mode_from(config);
+  s.mode = choices::value_of(choices::kSearchModes, config, "ga.mode");
+  s.dpe_counts = choices::value_of(choices::kDpeCounts, config, "ga.dpe_counts");
+  s.elite_slot = choices::value_of(choices::kEliteSlots, config, "ga.elite_slot");
+  s.stop_check = choices::value_of(choices::kStopChecks, config, "ga.stop_check");
+  s.report_interval = config.get_int("ga.report_interval");
 
   s.convergence_stats = s.elitism = s.log = s.evaluate_all = false;
   for (char letter : config.get_string("ga.options")) {

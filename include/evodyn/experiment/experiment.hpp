@@ -27,10 +27,7 @@ Config experiment_from_json(const nlohmann::json& j, const std::string& source, 
 Config experiment_defaults(const std::string& task_name, TaskCatalog catalog);
 
 GaSettings ga_settings(const Config& config);
-// ga.mode's word for a search mode, and every such word.
-const char* search_mode_name(SearchMode mode);
-std::vector<std::string> search_mode_names();
-// The encoding of `parameters` with the config's bit count and kind ranges.
+// The encoding of `parameters` with the config's bit count, kind ranges and grid.
 Encoding make_encoding(const Config& config, const std::vector<ParamSpec>& parameters);
 // Loads the model of the task the config names (compiling its MJCF, if it has one).
 TaskModelPtr load_task_model(const Config& config, TaskCatalog catalog);
