@@ -63,7 +63,7 @@ TEST_P(DeJongConfig, LoadsWithTheStandardDomainAndBitCount) {
     EXPECT_EQ(i.lo, -c.bound);
     EXPECT_EQ(i.hi, c.bound);
   }
-  // The worst fitness bounds the function on its domain.
+  // The worst error bounds the function on its domain.
   Rng rng(1);
   const std::vector<double> corner(c.variables, c.bound);
   EXPECT_GE(task->worst_error(), task->evaluate(corner, rng) - 10.0);

@@ -114,7 +114,7 @@ TEST(GAucsdGrid, DeJongF1ReachesZeroAtFourBitsWithDpeAtThePapersSettings) {
       if (ga.finished()) break;
       ga.advance();
     }
-    EXPECT_EQ(ga.best_ever().fitness, 0.0) << "seed " << seed;
+    EXPECT_EQ(ga.best_ever().error, 0.0) << "seed " << seed;
     EXPECT_GT(ga.stats().dpe_zooms, 0) << "seed " << seed;
   }
 }

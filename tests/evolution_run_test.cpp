@@ -79,7 +79,7 @@ TEST_F(EvolutionRunTest, WritesEveryFileWithTheDocumentedContents) {
   EXPECT_EQ(rows.back().substr(0, rows.back().find(',', 3)), "24,750");
 
   const GenomeRecord best = evodyn::testing::read_genome(root_ / "run" / "best.json");
-  EXPECT_EQ(best.fitness, s.selected_fitness);
+  EXPECT_EQ(best.error, s.selected_error);
   ASSERT_TRUE(best.rescored_mean.has_value());
   EXPECT_EQ(best.rescore_draws, 40);
   EXPECT_EQ(*best.rescored_mean, *s.rescored_mean);
@@ -95,7 +95,7 @@ TEST_F(EvolutionRunTest, WritesEveryFileWithTheDocumentedContents) {
   EXPECT_EQ(result["best"]["rescored"]["draws"], 40);
   const auto structures = nlohmann::json::parse(read_file(root_ / "run" / "structures.json"));
   ASSERT_FALSE(structures.empty());
-  EXPECT_EQ(genome_from_json(structures[0], "structures[0]", testing::test_tasks()).fitness, best.fitness);
+  EXPECT_EQ(genome_from_json(structures[0], "structures[0]", testing::test_tasks()).error, best.error);
 }
 
 TEST_F(EvolutionRunTest, DpeLogHasOneLinePerZoom) {

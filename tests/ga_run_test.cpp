@@ -15,7 +15,7 @@
 namespace evodyn {
 namespace {
 
-using Fitness = std::function<double(const Bits&, Rng&)>;
+using ErrorOf = std::function<double(const Bits&, Rng&)>;
 
 double ones(const Bits& bits, Rng&) { return static_cast<double>(std::count(bits.begin(), bits.end(), 1)); }
 double noisy_ones(const Bits& bits, Rng& rng) { Rng r = rng; return ones(bits, r) + r.normal(); }
@@ -27,20 +27,20 @@ Encoding weights(std::size_t count, int bits = 4) {
 }
 
 // Evaluates what the GA asks for, with each genome's own random stream.
-void evaluate(GeneticAlgorithm& ga, const Fitness& fitness, std::uint64_t seed) {
+void evaluate(GeneticAlgorithm& ga, const ErrorOf& error_of, std::uint64_t seed) {
   const auto indices = ga.needs_evaluation();
   std::vector<double> errors;
   for (std::size_t i : indices) {
     Rng rng(stream_seed(seed, static_cast<std::uint64_t>(ga.generation()), i));
-    errors.push_back(fitness(ga.population()[i], rng));
+    errors.push_back(error_of(ga.population()[i], rng));
   }
   ga.record(indices, errors, 0);
 }
 
 // Runs to a stop; returns the number of generations evaluated.
-int run(GeneticAlgorithm& ga, const Fitness& fitness, std::uint64_t seed) {
+int run(GeneticAlgorithm& ga, const ErrorOf& error_of, std::uint64_t seed) {
   for (int generations = 1;; ++generations) {
-    evaluate(ga, fitness, seed);
+    evaluate(ga, error_of, seed);
     if (ga.finished()) return generations;
     ga.advance();
   }
@@ -100,8 +100,8 @@ TEST(GaRun, StatisticsDescribeTheRecordedGeneration) {
   EXPECT_NEAR(ga.stats().mean, mean, 1e-12);
   EXPECT_EQ(ga.stats().evaluated, 60);
   EXPECT_EQ(ga.stats().trials, 60);
-  EXPECT_EQ(ga.best_ever().fitness, best);
-  EXPECT_EQ(ga.saved_structures().front().fitness, best);
+  EXPECT_EQ(ga.best_ever().error, best);
+  EXPECT_EQ(ga.saved_structures().front().error, best);
   EXPECT_GT(ga.stats().bias, 0.5);
   EXPECT_LT(ga.stats().bias, 0.7);
 }
@@ -123,9 +123,9 @@ TEST(GaRun, SavedStructuresAreTheBestDistinctGenomesEver) {
   ASSERT_EQ(saved.size(), 7u);
   std::set<std::vector<double>> distinct;
   for (std::size_t k = 0; k < saved.size(); ++k) {
-    EXPECT_EQ(saved[k].fitness, all[k].first) << k;
+    EXPECT_EQ(saved[k].error, all[k].first) << k;
     distinct.insert(saved[k].parameters);
-    if (k) EXPECT_LE(saved[k - 1].fitness, saved[k].fitness);
+    if (k) EXPECT_LE(saved[k - 1].error, saved[k].error);
   }
   EXPECT_EQ(distinct.size(), 7u);
 }
@@ -155,7 +155,7 @@ TEST(GaRun, RandomSamplingInheritsNothingFromEarlierGenerations) {
     evaluate(by_zeros, zeros, 9);
     by_ones.advance();
     by_zeros.advance();
-    // Opposite fitness, same populations: nothing was selected.
+    // Opposite errors, same populations: nothing was selected.
     ASSERT_EQ(by_ones.population(), by_zeros.population());
     int repeated = 0;
     for (const auto& genome : by_ones.population()) repeated += previous.count(genome);
@@ -362,7 +362,7 @@ TEST(GaRun, FindsTheMinimumOfDeJongF1WithinTenThousandTrials) {
     GeneticAlgorithm ga(ga_settings(config), make_encoding(config, task->parameters()), seed);
     run(ga, [&](const Bits& bits, Rng& rng) { return task->evaluate(ga.encoding().decode(bits), rng); }, seed);
     EXPECT_LE(ga.trials(), 10000 + 49);
-    if (ga.best_ever().fitness <= 1e-2) ++successes;
+    if (ga.best_ever().error <= 1e-2) ++successes;
   }
   EXPECT_GE(successes, 7);
   std::cout << "[ info     ] F1 within 1e-2: " << successes << " of 10 seeds\n";

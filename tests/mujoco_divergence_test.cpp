@@ -1,4 +1,4 @@
-// A genome that blows up a real MuJoCo simulation gets the worst fitness, is counted
+// A genome that blows up a real MuJoCo simulation gets the worst error, is counted
 // in the run log, and the run goes on; MuJoCo's own error path never exits or writes
 // MUJOCO_LOG.TXT.
 #include <gtest/gtest.h>
@@ -114,7 +114,7 @@ TEST_F(MujocoDivergence, ARunWithDivergingGenomesCompletesAndLogsThem) {
   }
   EXPECT_EQ(rows, 3);
   EXPECT_EQ(diverged, 60) << "every controller blows this body up";
-  EXPECT_EQ(s.selected_fitness, evodyn::testing::make_task(c)->worst_error());
+  EXPECT_EQ(s.selected_error, evodyn::testing::make_task(c)->worst_error());
 }
 
 // An error inside MuJoCo (here: its stack overflows while stepping) becomes an

@@ -23,7 +23,7 @@ class ScoreCli : public evodyn::testing::CliTest {
     config.set("task.duration", 4.0);
     config.set("task.duration_jitter", 0.5);
     evodyn::GenomeRecord genome = evodyn::testing::random_genome(config, 12);
-    genome.fitness = 123.0;
+    genome.error = 123.0;
     const fs::path path = evodyn::testing::write_genome_file(root_ / "best.json", genome);
     return path;
   }

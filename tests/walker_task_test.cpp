@@ -1,5 +1,5 @@
 // The leg and walker tasks: architecture sizes, other leg counts, sensor conditions,
-// the modular architecture, determinism and the fitness definition.
+// the modular architecture, determinism and the error definition.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -50,7 +50,7 @@ void print_summary(const RunSummary& s) {
   }
   std::cout << (s.was_already_finished ? "already finished: " : "finished: ") << s.stop_reason << "; "
             << s.trials << " trials, " << s.generations << " generations, " << duration_text(s.seconds)
-            << "; best " << brief(s.selected_fitness) << " (one draw; saved structure #" << s.chosen_rank + 1
+            << "; best " << brief(s.selected_error) << " (one draw; saved structure #" << s.chosen_rank + 1
             << " by fresh draws)";
   if (s.rescored_mean)
     std::cout << ", re-scored " << brief(*s.rescored_mean) << " +- " << brief(*s.rescored_std)

@@ -35,13 +35,13 @@ Command score_command() {
     if (o->json) {
       nlohmann::json j = {{"genome", o->genome.path}, {"task", config.task_name()}, {"as_evolved", o->as_evolved},
                           {"draws", o->draws}, {"seed", o->seed}, {"mean", r.mean}, {"std", r.std},
-                          {"diverged", r.diverged}, {"single_draw", genome.fitness}};
+                          {"diverged", r.diverged}, {"single_draw", genome.error}};
       if (config.schema().find("task.model")) j["model"] = config.get_string("task.model");
       std::cout << j.dump(2) << "\n";
     } else {
       std::printf("%s: error %.6g +- %.6g over %lld draws%s (single draw during evolution: %.6g)\n",
                   o->genome.path.c_str(), r.mean, r.std, static_cast<long long>(o->draws),
-                  o->as_evolved ? ", as evolved" : "", genome.fitness);
+                  o->as_evolved ? ", as evolved" : "", genome.error);
     }
     return 0;
   });

@@ -73,6 +73,6 @@ int main() {
     if (ga.finished()) break;
     ga.advance();
   }
-  std::printf("best error %.6f (%s)\n", ga.best_ever().fitness, ga.stop_reason().c_str());
-  return ga.best_ever().fitness < 0.01 ? 0 : 1;
+  std::printf("best error %.6f (%s)\n", ga.best_ever().error, ga.stop_reason().c_str());
+  return ga.best_ever().error < 0.01 ? 0 : 1;
 }

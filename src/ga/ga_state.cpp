@@ -51,7 +51,7 @@ json structures_to_json(const std::vector<SavedStructure>& structures) {
     j.push_back({{"bits", bits_to_string(s.bits)},
                  {"parameters", s.parameters},
                  {"intervals", intervals_to_json(s.intervals)},
-                 {"fitness", s.fitness},
+                 {"fitness", s.error},
                  {"generation", s.generation}});
   return j;
 }
@@ -64,7 +64,7 @@ std::vector<SavedStructure> structures_from_json(const json& j, const Encoding& 
     entry.bits = bits_from_string(s.at("bits").get<std::string>(), encoding.bit_count(), what);
     entry.parameters = s.at("parameters").get<std::vector<double>>();
     entry.intervals = intervals_from_json(s.at("intervals"), encoding.param_count(), what);
-    entry.fitness = s.at("fitness").get<double>();
+    entry.error = s.at("fitness").get<double>();
     entry.generation = s.at("generation").get<std::int64_t>();
     structures.push_back(std::move(entry));
   }

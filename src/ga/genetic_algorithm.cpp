@@ -112,7 +112,7 @@ void GeneticAlgorithm::record(std::span<const std::size_t> indices, std::span<co
   stats_.best = *std::min_element(errors_.begin(), errors_.end());
   stats_.mean = mean;
   stats_.std = std::sqrt(squares / (n - 1.0));
-  stats_.best_ever = best_.front().fitness;
+  stats_.best_ever = best_.front().error;
   stats_.bias = convergence.bias;
   stats_.converged = convergence.converged;
   stats_.dpe_zooms = dpe_zoom_count_;

@@ -14,7 +14,7 @@ std::string bits_to_string(const Bits& bits) {
 
 nlohmann::json genome_to_json(const GenomeRecord& r) {
   nlohmann::json j;
-  j["fitness"] = r.fitness;
+  j["fitness"] = r.error;
   if (r.rescored_mean) {
     j["rescored"] = {{"mean", *r.rescored_mean}, {"std", r.rescored_std.value_or(0.0)},
                      {"draws", r.rescore_draws}};
@@ -38,7 +38,7 @@ GenomeRecord parse_genome(const nlohmann::json& j, const std::string& source, co
   GenomeRecord r{Config::from_json(j["config"], source, schema_for)};
   try {
     r.parameters = j["parameters"].get<std::vector<double>>();
-    if (j.contains("fitness")) r.fitness = j["fitness"].get<double>();
+    if (j.contains("fitness")) r.error = j["fitness"].get<double>();
     if (j.contains("generation")) r.generation = j["generation"].get<std::int64_t>();
     if (j.contains("parameter_names")) r.names = j["parameter_names"].get<std::vector<std::string>>();
     if (j.contains("bits")) {

@@ -134,7 +134,7 @@ class EvolutionRun {
     GenomeRecord best = ga_.saved_structures().empty()
                             ? best_record()
                             : genome_record(ga_.saved_structures()[chosen], ga_.encoding(), genome_config());
-    s.selected_fitness = best.fitness;
+    s.selected_error = best.error;
     s.chosen_rank = static_cast<std::int64_t>(chosen);
     const auto draws = config_.get_int("run.rescore_draws");
     nlohmann::json rescored = nullptr;
@@ -150,7 +150,7 @@ class EvolutionRun {
     write_structures(dir_ / "structures.json", ga_, genome_config());
     std::string figure = "fitness.png";
     try {
-      save_fitness_figure(dir_ / "fitness.png", history_, config_.task_name());
+      save_error_figure(dir_ / "fitness.png", history_, config_.task_name());
     } catch (const Error& e) {
       figure = std::string("not drawn: ") + e.what();
       if (options_.warn) options_.warn(figure);
@@ -158,8 +158,8 @@ class EvolutionRun {
     s.seconds = elapsed();
     const nlohmann::json result = {{"stop_reason", s.stop_reason}, {"generations", s.generations},
                                    {"trials", s.trials}, {"seconds", s.seconds}, {"threads", evaluator_->workers()},
-                                   {"best", {{"selected_fitness", s.selected_fitness},
-                                             {"best_single_draw", ga_.best_ever().fitness},
+                                   {"best", {{"selected_fitness", s.selected_error},
+                                             {"best_single_draw", ga_.best_ever().error},
                                              {"chosen_rank", s.chosen_rank},
                                              {"candidate_means", candidate_means},
                                              {"generation", best.generation}, {"rescored", rescored}}},
@@ -177,7 +177,7 @@ class EvolutionRun {
     s.generations = static_cast<std::int64_t>(history_.size());
     s.trials = ga_.trials();
     s.seconds = elapsed();
-    s.selected_fitness = ga_.best_ever().fitness;
+    s.selected_error = ga_.best_ever().error;
     return s;
   }
 
@@ -238,7 +238,7 @@ RunSummary summary_of_finished(const Checkpoint& c, const fs::path& dir, const f
     s.generations = r.at("generations").get<std::int64_t>();
     s.trials = r.at("trials").get<std::int64_t>();
     s.seconds = r.at("seconds").get<double>();
-    s.selected_fitness = r.at("best").at("selected_fitness").get<double>();
+    s.selected_error = r.at("best").at("selected_fitness").get<double>();
     s.chosen_rank = r.at("best").value("chosen_rank", std::int64_t{0});
     if (const auto& rescored = r.at("best").at("rescored"); !rescored.is_null()) {
       s.rescored_mean = rescored.at("mean").get<double>();

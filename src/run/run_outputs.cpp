@@ -14,7 +14,7 @@ GenomeRecord genome_record(const SavedStructure& structure, const Encoding& enco
   r.parameters = structure.parameters;
   for (const auto& p : encoding.params()) r.names.push_back(p.name);
   r.intervals = structure.intervals;
-  r.fitness = structure.fitness;
+  r.error = structure.error;
   r.generation = structure.generation;
   return r;
 }
@@ -29,7 +29,7 @@ void write_structures(const std::filesystem::path& path, const GeneticAlgorithm&
   write_file_atomically(path, all.dump(2) + "\n");
 }
 
-void save_fitness_figure(const std::filesystem::path& path, const std::vector<LogRow>& history,
+void save_error_figure(const std::filesystem::path& path, const std::vector<LogRow>& history,
                          const std::string& task_name) {
   Figure f;
   f.title = task_name + ": population mean and best error per generation";

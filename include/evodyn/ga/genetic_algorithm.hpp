@@ -76,7 +76,7 @@ struct SavedStructure {
   Bits bits;
   std::vector<double> parameters;  // decoded with the intervals in force when it was scored
   std::vector<Interval> intervals;
-  double fitness = 0.0;
+  double error = 0.0;
   std::int64_t generation = 0;
 };
 

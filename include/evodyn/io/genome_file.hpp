@@ -19,7 +19,7 @@ struct GenomeRecord {
   std::vector<double> parameters;
   std::vector<std::string> names;
   std::vector<Interval> intervals;
-  double fitness = 0.0;                  // the single noisy draw that selected it
+  double error = 0.0;                  // the single noisy draw that selected it
   std::optional<double> rescored_mean;   // mean over fresh draws, when re-scored
   std::optional<double> rescored_std;
   std::int64_t rescore_draws = 0;

@@ -39,7 +39,7 @@ struct RunSummary {
   std::int64_t generations = 0;
   std::int64_t trials = 0;
   double seconds = 0.0;
-  double selected_fitness = 0.0;  // the single noisy draw that made the best genome the best
+  double selected_error = 0.0;  // the single noisy draw that made the best genome the best
   std::int64_t chosen_rank = 0;   // rank of best.json among the saved structures (0 = best single draw)
   std::optional<double> rescored_mean, rescored_std;
   std::int64_t rescore_draws = 0;

@@ -18,7 +18,7 @@ void write_structures(const std::filesystem::path& path, const GeneticAlgorithm&
 
 // Population mean and best of each generation against generation (the paper's Fig. 4 axes),
 // on a log scale when every value is positive.
-void save_fitness_figure(const std::filesystem::path& path, const std::vector<LogRow>& history,
+void save_error_figure(const std::filesystem::path& path, const std::vector<LogRow>& history,
                          const std::string& task_name);
 
 }  // namespace evodyn
