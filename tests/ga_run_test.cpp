@@ -338,12 +338,24 @@ TEST(GaSettings, ReadsTheGaKeysAndRejectsUnknownOptionLetters) {
   EXPECT_EQ(paper.structures_saved, 49);
   EXPECT_TRUE(paper.convergence_stats && paper.elitism && paper.log && paper.evaluate_all);
   EXPECT_EQ(paper.dpe_time_constant, 25.0);
+  EXPECT_EQ(paper.dpe_counts, DpeCounting::Integer);
+  EXPECT_EQ(paper.elite_slot, EliteSlot::Last);
+  EXPECT_EQ(paper.stop_check, StopCheck::Report);
+  EXPECT_EQ(paper.report_interval, 0);
   config.set_from_string("ga.options=ce");
   config.set_from_string("ga.mode=mutation");
+  config.set_from_string("ga.dpe_counts=real");
+  config.set_from_string("ga.elite_slot=random");
+  config.set_from_string("ga.stop_check=generation");
+  config.set_from_string("ga.report_interval=700");
   const GaSettings ce = GaSettings::from_config(config);
   EXPECT_FALSE(ce.evaluate_all);
   EXPECT_FALSE(ce.log);
   EXPECT_EQ(ce.mode, SearchMode::MutationOnly);
+  EXPECT_EQ(ce.dpe_counts, DpeCounting::Real);
+  EXPECT_EQ(ce.elite_slot, EliteSlot::Random);
+  EXPECT_EQ(ce.stop_check, StopCheck::Generation);
+  EXPECT_EQ(ce.report_interval, 700);
   config.set_from_string("ga.options=cex");
   try {
     GaSettings::from_config(config);
