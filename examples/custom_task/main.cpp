@@ -54,7 +54,7 @@ int main() {
   settings.population_size = 100;
   settings.total_trials = 2000;
   settings.mutation_rate = 0.01;
-  GeneticAlgorithm ga(settings, Encoding(model->parameters(), 8, KindRanges{}), 1);
+  GeneticAlgorithm ga(settings, Encoding(model->parameters(), 8, KindRanges{}, Grid::GAucsd), 1);
   const auto evaluator = make_evaluator(model, 2);
   std::vector<std::vector<double>> params;
   std::vector<std::uint64_t> seeds;
