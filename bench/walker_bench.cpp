@@ -1,5 +1,6 @@
-// Cost of the insect: a raw mj_step, mj_step plus the 30-neuron network, the full
-// control step (network, foot pins, stability, mj_step), and whole evaluations.
+// Cost of the insect: a raw mj_step (as the task runs the model, and with MuJoCo's constraint
+// stage disabled, the floor any formulation of the feet pays), mj_step plus the 30-neuron network,
+// the full control step (network, feet, stance thrust, stability, mj_step), and whole evaluations.
 #include <benchmark/benchmark.h>
 
 #include "evodyn/experiment/experiment.hpp"
@@ -13,10 +14,9 @@
 namespace evodyn {
 namespace {
 
-// A tripod's pins on, as in a walk, so the solver has the usual constraint rows.
-DataPtr standing_insect(mjModel* m) {
+// Every motor commanded, half of them against their hip limits, as in a walk.
+DataPtr driven_insect(const mjModel* m) {
   DataPtr d = make_data(m);
-  for (const char* pin : {"pin_L1", "pin_R2", "pin_L3"}) m->eq_active[mj_name2id(m, mjOBJ_EQUALITY, pin)] = 1;
   for (int i = 0; i < m->nu; ++i) d->ctrl[i] = (i % 2 ? -0.5 : 0.5);
   return d;
 }
@@ -34,15 +34,24 @@ Ctrnn random_network(int neurons) {
 
 void BM_RawMjStep(benchmark::State& state) {
   ModelPtr m = load_model("insect.xml");
-  DataPtr d = standing_insect(m.get());
+  DataPtr d = driven_insect(m.get());
   for (auto _ : state) mj_step(m.get(), d.get());
   benchmark::DoNotOptimize(d->qpos[0]);
 }
 BENCHMARK(BM_RawMjStep);
 
+void BM_RawMjStepWithoutConstraints(benchmark::State& state) {
+  ModelPtr m = load_model("insect.xml");
+  m->opt.disableflags |= mjDSBL_CONSTRAINT;
+  DataPtr d = driven_insect(m.get());
+  for (auto _ : state) mj_step(m.get(), d.get());
+  benchmark::DoNotOptimize(d->qpos[0]);
+}
+BENCHMARK(BM_RawMjStepWithoutConstraints);
+
 void BM_RawMjStepPlusCtrnn(benchmark::State& state) {
   ModelPtr m = load_model("insect.xml");
-  DataPtr d = standing_insect(m.get());
+  DataPtr d = driven_insect(m.get());
   Ctrnn net = random_network(30);
   for (auto _ : state) {
     net.step(0.1);

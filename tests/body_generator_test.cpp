@@ -110,7 +110,7 @@ TEST_F(BodyGenerator, LongerLegsReachFurtherAndStillEvaluate) {
 
 TEST_F(BodyGenerator, ShippedValuesRegenerateTheShippedInsect) {
   const InsectVariation same{.legs_per_side = 3, .leg_length = 15.0, .hip_spacing = 12.5, .hip_width = 10.0,
-                             .torso_mass = 1.0, .velocity_decay = 0.5, .foot_mass = 0.044,
+                             .torso_mass = 1.0, .velocity_decay = 0.1, .foot_mass = 1e-6,
                              .hip_range = 0.5235987756};
   const auto regenerated = walker_on(write("same.xml", same));
   const auto unvaried = walker_on(write("unvaried.xml", {}));

@@ -21,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kShippedLeg = fs::path(EVODYN_SOURCE_DIR) / "mjcf" / "leg.xml";
-constexpr const char* kDecay = R"(<joint name="torso_x" type="slide" axis="1 0 0" damping="0.5"/>)";
+constexpr const char* kDecay = R"(<joint name="torso_x" type="slide" axis="1 0 0" damping="0.1"/>)";
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
@@ -65,7 +65,7 @@ TEST_F(RunFingerprint, FollowsTheSimulationNotTheFileText) {
   EXPECT_EQ(fingerprint_of(kShippedLeg), shipped) << "two loads of one file";
   const std::string commented = replaced(shipped_, kDecay, std::string("<!-- a note -->\n\n      ") + kDecay);
   EXPECT_EQ(fingerprint_of(body("commented.xml", commented)), shipped);
-  const std::string decayed = replaced(shipped_, R"(axis="1 0 0" damping="0.5")", R"(axis="1 0 0" damping="0.6")");
+  const std::string decayed = replaced(shipped_, R"(axis="1 0 0" damping="0.1")", R"(axis="1 0 0" damping="0.2")");
   EXPECT_NE(fingerprint_of(body("decayed.xml", decayed)), shipped);
   EXPECT_EQ(evodyn::testing::make_task(evodyn::testing::defaults("noisy_sphere"))->fingerprint(), "") << "a task without files";
 }
@@ -79,7 +79,7 @@ TEST_F(RunFingerprint, ResumingOnAnEditedBodyIsRefusedWithOneLine) {
   const auto checkpoint = nlohmann::json::parse(read_file(run / "checkpoint.json"));
   EXPECT_EQ(checkpoint.at("fingerprint"), fingerprint_of(model));
 
-  body("leg.xml", replaced(shipped_, R"(axis="1 0 0" damping="0.5")", R"(axis="1 0 0" damping="0.6")"));
+  body("leg.xml", replaced(shipped_, R"(axis="1 0 0" damping="0.1")", R"(axis="1 0 0" damping="0.2")"));
   try {
     resume_run(run, testing::test_tasks(), RunOptions{1});
     ADD_FAILURE() << "resumed on an edited body";

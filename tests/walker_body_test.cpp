@@ -1,5 +1,6 @@
-// The insect body: pins, static stability, one-legged support, dt convergence and
-// the naming convention's errors.
+// The insect body: stance legs that follow their planted feet, the stance thrust, swings that
+// move only their legs, the speed cap, static stability, one-legged support, dt convergence
+// and the naming convention's errors.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,7 +39,7 @@ TripodRun scripted_tripod(double dt, double duration) {
   std::vector<double> angles(legs);
   for (int i = 0; i < legs; ++i) angles[i] = in_tripod_a(body.layout().legs[i].label) ? 0.3 : -0.3;
   body.reset(angles);
-  const double period = 8.0, overlap = 1.0, swing_target = 0.35;
+  const double period = 8.0, overlap = 1.0, swing_target = 0.2;
   std::vector<std::array<double, 3>> touchdown(legs);
   const long steps = std::lround(duration / dt);
   for (long k = 0; k < steps; ++k) {
@@ -47,13 +48,14 @@ TripodRun scripted_tripod(double dt, double duration) {
       const bool a = in_tripod_a(body.layout().legs[i].label);
       const double t = a ? phase : std::fmod(phase + period / 2, period);
       const bool down = t < period / 2 + overlap;
+      body.refresh_kinematics();  // as an observer that draws the feet
       const double* site = body.data()->site_xpos + 3 * body.layout().legs[i].foot_site;
       if (down && !body.foot_down(i)) std::copy_n(site, 3, touchdown[i].begin());
       if (down && body.foot_down(i))
         run.worst_pin_drift = std::max(run.worst_pin_drift, std::hypot(site[0] - touchdown[i][0], site[1] - touchdown[i][1],
                                                                        site[2] - touchdown[i][2]));
       body.set_foot(i, down);
-      body.set_command(i, down ? -0.6 : std::clamp(2.0 * (swing_target - body.leg_angle(i)), -1.0, 1.0));
+      body.set_command(i, down ? -0.15 : std::clamp(2.0 * (swing_target - body.leg_angle(i)), -1.0, 1.0));
     }
     if (!body.stable()) run.always_stable = false;
     body.step();
@@ -73,7 +75,77 @@ TEST(WalkerBody, ScriptedTripodWalksForwardTheSameAtHalfTheStep) {
 TEST(WalkerBody, PinnedFootStaysPutWhileTheBodyMoves) {
   const TripodRun run = scripted_tripod(0.1, 100.0);
   EXPECT_GT(run.distance, 50.0);
-  EXPECT_LT(run.worst_pin_drift, 0.01);
+  EXPECT_LT(run.worst_pin_drift, 1e-9);
+}
+
+InsectBody shipped_insect() {
+  ModelPtr model = load_model("insect.xml");
+  return InsectBody(model.get(), InsectLayout::from_model(model.get(), "insect.xml"));
+}
+
+// One step of a supported tripod from rest at command c: the torso's implicit Euler step with
+// the three thrusts gear * c / length (5 / 15 each) against the damping of torso_x (0.1).
+TEST(WalkerBody, StanceThrustIsTheHipTorqueOverTheLegLength) {
+  InsectBody body = shipped_insect();
+  std::vector<double> straight(body.leg_count(), 0.0);
+  body.reset(straight);
+  for (int i = 0; i < body.leg_count(); ++i) {
+    body.set_foot(i, in_tripod_a(body.layout().legs[i].label));
+    body.set_command(i, -0.5);
+  }
+  body.step();
+  const double force = 3 * (5.0 / 15.0) * 0.5, dt = 0.1, damping = 0.1, mass = 1.0;
+  EXPECT_NEAR(body.body_velocity(), dt * force / (mass + dt * damping), 1e-5);
+  EXPECT_NEAR(body.body_x(), dt * body.body_velocity(), 1e-12);
+}
+
+// The paper: a swinging leg's forces "serve only to swing that leg".
+TEST(WalkerBody, SwingingLegsDoNotPushTheBody) {
+  InsectBody body = shipped_insect();
+  std::vector<double> back(body.leg_count(), -kPi / 6);
+  std::vector<double> straight(body.leg_count(), 0.0);
+  body.reset(straight);
+  for (int i = 0; i < body.leg_count(); ++i) body.set_foot(i, in_tripod_a(body.layout().legs[i].label));
+  for (int k = 0; k < 20; ++k) {
+    for (int i = 0; i < body.leg_count(); ++i)
+      body.set_command(i, in_tripod_a(body.layout().legs[i].label) ? 0.0 : (k < 10 ? 1.0 : -1.0));
+    body.step();
+  }
+  ASSERT_TRUE(body.stable());
+  EXPECT_NE(body.leg_angle(3), 0.0) << "R1 swung";
+  EXPECT_LT(std::abs(body.body_x()), 1e-4) << "a tripod pushing at full command goes ~0.3 in the same time";
+}
+
+// Beer's maximum body velocity: six legs pushing from their forward limit reach it and stop there.
+TEST(WalkerBody, SpeedIsCappedAtMaxSpeed) {
+  InsectBody body = shipped_insect();
+  std::vector<double> forward(body.leg_count(), kPi / 6);
+  body.reset(forward);
+  double fastest = 0.0;
+  for (int i = 0; i < body.leg_count(); ++i) {
+    body.set_foot(i, true);
+    body.set_command(i, -1.0);
+  }
+  for (int k = 0; k < 40; ++k) {
+    body.step();
+    fastest = std::max(fastest, body.body_velocity());
+  }
+  EXPECT_EQ(fastest, body.layout().max_speed);
+}
+
+// Beer's angle limits stop a swing dead; MuJoCo's soft limit would let it overshoot.
+TEST(WalkerBody, SwingStopsDeadAtTheEndOfItsRange) {
+  InsectBody body = shipped_insect();
+  std::vector<double> straight(body.leg_count(), 0.0);
+  body.reset(straight);
+  for (int i = 0; i < body.leg_count(); ++i) body.set_command(i, 1.0);
+  double widest = 0.0;
+  for (int k = 0; k < 60; ++k) {
+    body.step();
+    widest = std::max(widest, body.leg_angle(0));
+  }
+  EXPECT_EQ(widest, body.layout().legs[0].angle_max);
+  EXPECT_EQ(body.data()->qvel[body.layout().legs[0].hip_dof], 0.0);
 }
 
 // Feet down on a triangle that leaves the centre of mass outside: pushing moves nothing.

@@ -32,6 +32,7 @@ Command body_command();
 Command analyze_behavior_command();
 Command analyze_clamp_command();
 Command analyze_gait_command();
+Command analyze_scripted_command();
 
 // The tasks the CLI offers.
 inline TaskCatalog tasks() { return shipped_task_kinds(); }

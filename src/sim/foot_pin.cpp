@@ -2,11 +2,9 @@
 
 namespace evodyn {
 
-void plant_foot(mjModel* private_model, const mjData* data, int pin, int foot_body) {
+void plant_foot(mjModel* private_model, int pin, const double at[3]) {
   // eq_data[0..2] is the anchor in the foot's frame, [3..5] the world point it is held at.
-  double* eq = private_model->eq_data + mjNEQDATA * pin;
-  mju_rotVecMat(eq + 3, eq, data->xmat + 9 * foot_body);
-  mju_addTo3(eq + 3, data->xpos + 3 * foot_body);
+  mju_copy3(private_model->eq_data + mjNEQDATA * pin + 3, at);
   private_model->eq_active[pin] = 1;
 }
 

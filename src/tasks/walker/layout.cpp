@@ -2,6 +2,7 @@
 // counts, hips, masses, ranges) runs without a code change.
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
 
 #include "evodyn/base/error.hpp"
@@ -37,6 +38,24 @@ bool parse_label(const std::string& label, char& side, int& segment) {
   return true;
 }
 
+// The leg's rest direction and hip axis in the torso's frame, its length, and the thrust a unit
+// command makes in stance: the hip's torque at full command over the lever of the leg.
+void read_leg_geometry(const mjModel* m, const NameFinder& find, LegLayout& leg) {
+  find.check(m->jnt_pos[3 * leg.hip_joint] == 0 && m->jnt_pos[3 * leg.hip_joint + 1] == 0 &&
+                 m->jnt_pos[3 * leg.hip_joint + 2] == 0,
+             "hip_" + leg.label, "must sit at the origin of body 'leg_" + leg.label + "' (the hip)");
+  const double* to_foot = m->body_pos + 3 * leg.foot_body;
+  leg.length = mju_norm3(to_foot);
+  find.check(leg.length > 0, "foot_" + leg.label, "sits at its hip: the leg has no length");
+  const double* frame = m->body_quat + 4 * leg.leg_body;
+  mju_rotVecQuat(leg.direction, to_foot, frame);
+  mju_scl3(leg.direction, leg.direction, 1.0 / leg.length);
+  mju_rotVecQuat(leg.axis, m->jnt_axis + 3 * leg.hip_joint, frame);
+  find.check(std::abs(mju_dot3(leg.direction, leg.axis)) < 1e-9, "hip_" + leg.label,
+             "its axis must be perpendicular to the leg (hip to foot_" + leg.label + ")");
+  leg.thrust_gain = m->actuator_gear[6 * leg.actuator] / leg.length;
+}
+
 LegLayout read_leg(const mjModel* m, const NameFinder& find, const std::string& label, char side, int segment,
                    int torso) {
   LegLayout leg;
@@ -45,6 +64,7 @@ LegLayout read_leg(const mjModel* m, const NameFinder& find, const std::string& 
   leg.segment = segment;
   const int leg_body = find.require(mjOBJ_BODY, "leg_" + label, "body");
   find.check(m->body_parentid[leg_body] == torso, "leg_" + label, "must be a child of body 'torso'");
+  leg.leg_body = leg_body;
   leg.foot_body = find.require(mjOBJ_BODY, "foot_" + label, "body");
   find.check(m->body_parentid[leg.foot_body] == leg_body, "foot_" + label, "must be a child of body 'leg_" + label + "'");
   leg.foot_site = find.require(mjOBJ_SITE, "foot_" + label, "site");
@@ -73,10 +93,14 @@ LegLayout read_leg(const mjModel* m, const NameFinder& find, const std::string& 
   find.check(m->sensor_type[sensor] == mjSENS_JOINTPOS && m->sensor_objid[sensor] == leg.hip_joint,
              "angle_" + label, "must be a jointpos sensor of joint 'hip_" + label + "'");
   leg.angle_qpos = m->jnt_qposadr[m->sensor_objid[sensor]];
+  read_leg_geometry(m, find, leg);
 
   leg.pin = find.require(mjOBJ_EQUALITY, "pin_" + label, "equality");
   find.check(m->eq_type[leg.pin] == mjEQ_CONNECT && m->eq_obj1id[leg.pin] == leg.foot_body && m->eq_obj2id[leg.pin] == 0,
              "pin_" + label, "must be a connect constraint between body 'foot_" + label + "' and the world");
+  const double* anchor = m->eq_data + mjNEQDATA * leg.pin;
+  find.check(anchor[0] == 0 && anchor[1] == 0 && anchor[2] == 0, "pin_" + label,
+             "must hold the foot at its body's origin (anchor=\"0 0 0\")");
   return leg;
 }
 
@@ -89,6 +113,7 @@ InsectLayout InsectLayout::from_model(const mjModel* m, const std::string& sourc
   const int forward = find.require(mjOBJ_JOINT, "torso_x", "joint");
   find.check(m->jnt_type[forward] == mjJNT_SLIDE && m->jnt_bodyid[forward] == layout.torso_body, "torso_x",
              "must be a slide joint of body 'torso'");
+  layout.forward_joint = forward;
   layout.forward_qpos = m->jnt_qposadr[forward];
   layout.forward_dof = m->jnt_dofadr[forward];
   for (const char* name : {"torso_x", "torso_y", "torso_yaw"}) {
@@ -96,6 +121,8 @@ InsectLayout InsectLayout::from_model(const mjModel* m, const std::string& sourc
     if (j < 0) continue;
     find.check(m->jnt_bodyid[j] == layout.torso_body && m->jnt_type[j] != mjJNT_FREE && m->jnt_type[j] != mjJNT_BALL,
                name, "must be a slide or hinge joint of body 'torso'");
+    layout.torso_joint.push_back(j);
+    if (m->jnt_type[j] != mjJNT_SLIDE) layout.torso_only_slides = false;
     layout.torso_qpos.push_back(m->jnt_qposadr[j]);
     layout.torso_dof.push_back(m->jnt_dofadr[j]);
   }
@@ -115,6 +142,8 @@ InsectLayout InsectLayout::from_model(const mjModel* m, const std::string& sourc
   for (const auto& [key, label] : labels)
     layout.legs.push_back(read_leg(m, find, label, key.first, key.second, layout.torso_body));
 
+  layout.max_speed = custom_numeric(m, "max_speed", layout.max_speed);
+  find.check(layout.max_speed > 0, "max_speed", "must be positive (the body's speed limit)");
   const int n = static_cast<int>(layout.legs.size());
   for (int a = 0; a < n; ++a) {
     for (int b = a + 1; b < n; ++b) {

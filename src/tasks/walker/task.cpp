@@ -89,7 +89,7 @@ WalkerModel::WalkerModel(const Config& config, bool coupled)
       specs_(locomotion_parameters(config, coupled)),
       model_(shared_model(settings_.model)),
       layout_(InsectLayout::from_model(model_.get(), settings_.model)),
-      max_speed_(custom_numeric(model_.get(), "max_speed", 6.0)),
+      max_speed_(layout_.max_speed),
       foot_down_threshold_(custom_numeric(model_.get(), "foot_down_threshold", 0.5)) {
   if (!settings_.leg_controller.empty()) fixed_leg_params_ = read_leg_controller(settings_.leg_controller);
 }
@@ -170,7 +170,10 @@ void WalkerEpisode::play(std::span<const double> params, Rng& rng, int trial, St
   const int start_index = mixed ? trial / 2 : trial;
   for (int k = 0; k <= start_index; ++k) start_ = model_.draw_start(rng);
   const bool sensors = mixed ? trial % 2 == 0 : settings.sensors == SensorCondition::On;
-  run(start_, sensors, settings.duration, [&] { observer.on_step(body_.model(), body_.data(), body_.time()); });
+  run(start_, sensors, settings.duration, [&] {
+    body_.refresh_kinematics();
+    observer.on_step(body_.model(), body_.data(), body_.time());
+  });
 }
 
 TaskKind leg_task_kind() {

@@ -1,9 +1,12 @@
 #pragma once
-// The insect body of section 5 on MuJoCo: legs found by name (see the convention at
-// the top of mjcf/insect.xml), feet as equality pins (sim/foot_pin.hpp) toggled in the
-// body's private copy of the model, and static stability enforced by freezing the body
-// while its centre of mass lies outside the polygon of the down feet. One InsectBody per
-// episode: it writes its private model.
+// The insect body of section 5 on MuJoCo: legs found by name (see the convention at the top of
+// mjcf/insect.xml). MuJoCo integrates the body's translation and the swinging legs; a leg whose
+// foot is down is kinematic: it follows its planted foot, and its hip command becomes a thrust on
+// the body (the paper: "this resultant torque either causes the leg to swing or generates a force
+// on the body"). A planted foot's point is kept in its pin (sim/foot_pin.hpp), whose switch says
+// the foot is down; MuJoCo's equality stage is off, so pins add no constraint rows. Static
+// stability is enforced by freezing the body while its centre of mass lies outside the polygon
+// of the down feet. One InsectBody per episode: it writes its private model.
 #include <span>
 #include <string>
 #include <utility>
@@ -18,21 +21,27 @@ struct LegLayout {
   std::string label;
   char side = 'L';    // 'L' or 'R'
   int segment = 1;    // counted from the front
-  int foot_body = -1, foot_geom = -1, foot_site = -1;
+  int leg_body = -1, foot_body = -1, foot_geom = -1, foot_site = -1;
   int hip_joint = -1, hip_qpos = -1, hip_dof = -1;
   int stretch_qpos = -1, stretch_dof = -1;
   int angle_qpos = -1;  // the qpos the angle sensor reads
   int actuator = -1, pin = -1;
   double angle_min = 0.0, angle_max = 0.0;  // hip range, radians
+  double length = 0.0;        // hip to foot at rest
+  double thrust_gain = 0.0;   // stance force per unit hip command: motor gear / length
+  double direction[3] = {};   // hip to foot at angle 0, unit, in the torso's frame
+  double axis[3] = {};        // hip axis in the torso's frame
 };
 
 struct InsectLayout {
   int torso_body = -1;
-  int forward_qpos = -1, forward_dof = -1;  // torso_x
-  std::vector<int> torso_qpos, torso_dof;   // torso_x and the optional torso_y, torso_yaw
+  int forward_joint = -1, forward_qpos = -1, forward_dof = -1;  // torso_x
+  std::vector<int> torso_joint, torso_qpos, torso_dof;  // torso_x and the optional torso_y, torso_yaw
+  bool torso_only_slides = true;                       // no torso_yaw: the body only translates
   std::vector<LegLayout> legs;              // left side front to back, then right side
   std::vector<std::pair<int, int>> crossbody;       // leg index pairs: same segment, both sides
   std::vector<std::pair<int, int>> intersegmental;  // same side, adjacent segments
+  double max_speed = 6.0;  // the body's speed limit along torso_x (custom numeric max_speed)
 
   // Reads the layout from the names; `source` names the model in errors.
   static InsectLayout from_model(const mjModel* model, const std::string& source);
@@ -57,10 +66,17 @@ class InsectBody {
   void reset(std::span<const double> angles);
   // Puts a foot down (pinned where it is) or lifts it; no-op if unchanged.
   void set_foot(int leg, bool down);
-  // Hip command in [-1, 1] (forward - backward); a stance leg outside its range exerts none.
+  // Hip command in [-1, 1] (forward - backward). A swinging leg's motor applies it; a stance leg
+  // turns it into a thrust on the body (negative pushes forward), none outside its range unless
+  // pushing back into it.
   void set_command(int leg, double command) { command_[leg] = command; }
-  // One mj_step. Throws SimulationDiverged on a MuJoCo instability warning or a non-finite state.
+  // One mj_step; the forward speed is capped at the layout's max_speed. Throws SimulationDiverged
+  // on a MuJoCo instability warning or a non-finite state.
   void step();
+
+  // step() leaves the stance legs' segments (not their feet) where the last step began; an
+  // observer that draws or reads them calls this first.
+  void refresh_kinematics();
 
   bool foot_down(int leg) const { return down_[leg] != 0; }
   double leg_angle(int leg) const;
@@ -71,16 +87,24 @@ class InsectBody {
   bool stable() const;
 
  private:
-  void apply_commands();
-  void freeze_supported_parts();
-  void restore_frozen_parts();
-  ModelPtr private_model_;  // this body's own copy: it writes eq_active, eq_data and jnt_limited
+  void apply_commands(bool supported);
+  void cap_forward_speed();
+  void locate_from_kinematics();
+  void locate_after_step();
+  void follow_planted_feet();
+  void stop_swing_at_range(const LegLayout& leg);
+  void swinging_foot_position(int leg, double* world) const;
+  ModelPtr private_model_;  // this body's own copy: it writes eq_active, eq_data, jnt_limited and the equality flag
   DataPtr data_;
   InsectLayout layout_;
   std::vector<double> command_;
   std::vector<std::uint8_t> down_;
-  std::vector<int> frozen_qpos_, frozen_dof_;  // filled while unstable (capacity reserved)
-  std::vector<double> frozen_values_;
+  std::vector<double> torso_before_;  // torso positions at the start of a step (capacity reserved)
+  // Where the hips (3 per leg) and the body's centre of mass are now. mj_step leaves mjData's
+  // positions where the step began; a body that only translates finds the new places by the
+  // torso's displacement, without another pass of MuJoCo's kinematics.
+  std::vector<double> hips_;
+  double centre_[3] = {0, 0, 0};
   mutable std::vector<const double*> down_anchors_;  // scratch of stable() (capacity reserved)
   long steps_ = 0;
 };
