@@ -1,20 +1,22 @@
 #!/usr/bin/env bash
 # Section 5 acceptance experiments: single legs evolved reflexive, as central pattern
-# generators and mixed; the lesion of their sensors; hexapods evolved with sensors from
-# scratch (how many reach a statically stable tripod at >= 70% of the best speed seen);
-# mixed hexapods walked with and without sensors. Prints one table, with how many walks pronk
-# (every leg in phase, falling in every swing) beside the stable tripods.
+# generators and mixed; the lesion of their sensors; hexapods evolved from scratch with sensors
+# (reflexive) and without (CPG), how many reach a statically stable tripod; mixed hexapods walked
+# with and without sensors. Prints one table, with how many walks pronk (every leg in phase,
+# falling in every swing) beside the stable tripods.
 #
 # Each controller is walked WALKS times (default 20) from fresh random leg angles and neuron
 # states (`evodyn analyze gait --walks`): one walk's verdict can be luck. A hexapod seed
 # reaches a statically stable tripod when at least half of its walks are tripods without a
-# fall and its mean speed over the walks is at least 70% of the best seed's.
+# fall (the table also says which of them reach 70% of the best mean speed seen, the rule of
+# the rounds before the body matched the paper).
 #
 # Defaults are the paper's budgets (80,000 trials per leg run, 100,000 per hexapod run,
 # population 500); smaller budgets for a look:
 #   SEEDS="1 2" LEG_TRIALS=10000 WALKER_TRIALS=20000 POP=100 experiments/walker_acceptance.sh
 # Finished runs (result.json present) made with the same config and body are reused, so the script
-# can be re-run to add seeds; one made otherwise (another budget, another body, or a config from
+# can be re-run to add seeds; an unfinished one (killed, or stopped at a session's end) resumes from
+# its checkpoint; one made otherwise (another budget, another body, or a config from
 # before encoding.grid existed) is moved aside to FOLDER.superseded and run again, by the
 # reproduction's rule (experiments/run_is_current.py).
 # Run folders are named like experiments/reproduce.py's (NAME-seedN): with OUT=experiments/runs/paper
@@ -27,6 +29,7 @@ LEG_OUT=${LEG_OUT:-$OUT}     # single-leg runs, when their budget differs from t
 MIXED_OUT=${MIXED_OUT:-$OUT} # mixed hexapod runs, likewise
 SEEDS=${SEEDS-"1 2 3 4 5"}      # hexapod seeds; an empty list runs none
 LEG_SEEDS=${LEG_SEEDS-$SEEDS}   # single-leg seeds (fresh hexapod seeds can reuse legs 1-5)
+CPG_SEEDS=${CPG_SEEDS-"1 2 3 4 5"}
 MIXED_SEEDS=${MIXED_SEEDS-"1 2"}
 LEG_TRIALS=${LEG_TRIALS:-80000}
 WALKER_TRIALS=${WALKER_TRIALS:-100000}
@@ -48,6 +51,11 @@ evolve() {  # folder of runs, config name, seed, trials
     echo "$dir: made with another config or body; moved to $dir.superseded" >&2
     rm -rf "$dir.superseded"
     mv "$dir" "$dir.superseded"
+  fi
+  if [[ -f "$dir/checkpoint.json" ]]; then
+    echo "resuming $1 seed $2 ($3 trials)" >&2
+    "$EVODYN" evolve --resume "$dir" --threads "$THREADS" --quiet >&2
+    return
   fi
   echo "evolving $1 seed $2 ($3 trials)" >&2
   "$EVODYN" evolve "${options[@]}" --threads "$THREADS" --quiet --out "$dir" >&2
@@ -72,6 +80,10 @@ if [[ " $PARTS " == *" walkers "* ]]; then
     evolve "$OUT" walker_reflexive "$seed" "$WALKER_TRIALS"
     judge "$OUT" walker_reflexive "$seed"
   done
+  for seed in $CPG_SEEDS; do
+    evolve "$OUT" walker_cpg "$seed" "$WALKER_TRIALS"
+    judge "$OUT" walker_cpg "$seed"
+  done
   for seed in $MIXED_SEEDS; do
     evolve "$MIXED_OUT" walker_mixed "$seed" "$WALKER_TRIALS"
     judge "$MIXED_OUT" walker_mixed "$seed"
@@ -79,12 +91,13 @@ if [[ " $PARTS " == *" walkers "* ]]; then
 fi
 [[ "$PARTS" == "legs walkers" ]] || exit 0
 
-OUT="$OUT" LEG_OUT="$LEG_OUT" MIXED_OUT="$MIXED_OUT" SEEDS="$SEEDS" LEG_SEEDS="$LEG_SEEDS" MIXED_SEEDS="$MIXED_SEEDS" \
+OUT="$OUT" LEG_OUT="$LEG_OUT" MIXED_OUT="$MIXED_OUT" SEEDS="$SEEDS" LEG_SEEDS="$LEG_SEEDS" CPG_SEEDS="$CPG_SEEDS" \
+  MIXED_SEEDS="$MIXED_SEEDS" \
   python3 - <<'PY'
 import json, os
 out, leg_out, mixed_out = os.environ["OUT"], os.environ["LEG_OUT"], os.environ["MIXED_OUT"]
 seeds, leg_seeds = os.environ["SEEDS"].split(), os.environ["LEG_SEEDS"].split()
-mixed_seeds = os.environ["MIXED_SEEDS"].split()
+mixed_seeds, cpg_seeds = os.environ["MIXED_SEEDS"].split(), os.environ["CPG_SEEDS"].split()
 
 def load(run, seed, which):
     folder = leg_out if run.startswith("leg_") else mixed_out if run == "walker_mixed" else out
@@ -129,20 +142,32 @@ summary.append(f"lesion of reflexive legs: {stops} of {len(leg_seeds)} step with
 cpgs = [load("leg_cpg", s, "lesion") for s in leg_seeds]
 summary.append(f"CPG legs without sensor: {sum(map(rhythmic, cpgs))} of {len(leg_seeds)} keep stepping")
 
-walkers = [(s, load("walker_reflexive", s, "sensors"), load("walker_reflexive", s, "lesion")) for s in seeds]
-for s, a, b in walkers: row("walker_reflexive", s, a, b)
-best = max(walks(a)["speed"]["mean"] for _, a, _ in walkers)
-good = [s for s, a, _ in walkers
-        if 2 * walks(a)["stable_tripod"] >= walks(a)["count"] and walks(a)["speed"]["mean"] >= 0.7 * best]
-summary.append(f"hexapod with sensors: {len(good)} of {len(seeds)} seeds reach a statically stable tripod in at least "
-               f"half their walks, at >= 70% of the best mean speed seen ({best:.3f}); seeds {' '.join(good) or '-'}")
-pronks = [s for s, a, _ in walkers if s not in good and 2 * walks(a).get("in_phase", 0) >= walks(a)["count"]]
-summary.append(f"hexapods without a stable tripod that pronk (every leg in phase in at least half their walks): "
-               f"{len(pronks)} of {len(seeds) - len(good)}; seeds {' '.join(pronks) or '-'}")
+def stable_tripod(g):  # at least half of the walks are tripods without a fall
+    return 2 * walks(g)["stable_tripod"] >= walks(g)["count"]
+
+def hexapods(run, seeds):  # judged as evolved: "sensors" walks use the config's sensor condition
+    runs = [(s, load(run, s, "sensors"), load(run, s, "lesion")) for s in seeds]
+    for s, a, b in runs: row(run, s, a, b)
+    gaits = [(s, a) for s, a, _ in runs]
+    if not gaits: return
+    best = max(walks(g)["speed"]["mean"] for _, g in gaits)
+    good = [s for s, g in gaits if stable_tripod(g)]
+    fast = [s for s in good if walks(dict(gaits)[s])["speed"]["mean"] >= 0.7 * best]
+    summary.append(f"{run}: {len(good)} of {len(seeds)} seeds reach a statically stable tripod in at least half "
+                   f"their walks; seeds {' '.join(good) or '-'} ({len(fast)} of them at >= 70% of the best mean "
+                   f"speed seen, {best:.3f})")
+    pronks = [s for s, g in gaits if s not in good and 2 * walks(g).get("in_phase", 0) >= walks(g)["count"]]
+    summary.append(f"{run} without a stable tripod that pronk (every leg in phase in at least half their walks): "
+                   f"{len(pronks)} of {len(seeds) - len(good)}; seeds {' '.join(pronks) or '-'}")
+
+hexapods("walker_reflexive", seeds)
+hexapods("walker_cpg", cpg_seeds)  # evolved and walked without sensors (task.sensors = off)
 mixed = [(s, load("walker_mixed", s, "sensors"), load("walker_mixed", s, "lesion")) for s in mixed_seeds]
 for s, a, b in mixed: row("walker_mixed", s, a, b)
 both = sum(rhythmic(a) and rhythmic(b) and a["speed"] > 0 and b["speed"] > 0 for _, a, b in mixed)
-summary.append(f"mixed hexapods: {both} of {len(mixed_seeds)} walk both with and without sensors")
+faster = sum(walks(a)["speed"]["mean"] > walks(b)["speed"]["mean"] for _, a, b in mixed)
+summary.append(f"mixed hexapods: {both} of {len(mixed_seeds)} walk both with and without sensors; "
+               f"{faster} of {len(mixed_seeds)} faster with them (mean speed over the walks)")
 print()
 print("\n".join(summary))
 PY
