@@ -5,35 +5,23 @@
 
 #include <chrono>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <thread>
 
 #include "evodyn/base/read_file.hpp"
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/base/rng.hpp"
 #include "support/cli_runner.hpp"
+#include "support/run_folders.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using evodyn::testing::CliOutcome;
+using evodyn::testing::lines_of;
 using Clock = std::chrono::steady_clock;
 
 const std::string kConfig = std::string(EVODYN_SOURCE_DIR) + "/configs/dejong_f1.toml";
 constexpr int kKills = 5;
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
-std::string log_without_seconds(const fs::path& dir) {
-  std::string out;
-  for (const auto& line : lines_of(evodyn::read_file(dir / "log.csv"))) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
-}
 
 // What a reader may find in a run folder at any moment: every finished file whole.
 void expect_consistent_folder(const fs::path& dir, int kill) {
@@ -106,9 +94,7 @@ TEST_F(KillResume, FiveKillsAtRandomMomentsChangeNothing) {
 
   const CliOutcome resumed = run({"evolve", "--resume", dir.string(), "--quiet"});
   ASSERT_EQ(resumed.status, 0) << resumed.err;
-  EXPECT_EQ(evodyn::read_file(root_ / "whole" / "best.json"), evodyn::read_file(dir / "best.json"));
-  EXPECT_EQ(evodyn::read_file(root_ / "whole" / "structures.json"), evodyn::read_file(dir / "structures.json"));
-  EXPECT_EQ(log_without_seconds(root_ / "whole"), log_without_seconds(dir));
+  evodyn::testing::expect_same_results(root_ / "whole", dir);
   expect_consistent_folder(dir, kKills);
 }
 

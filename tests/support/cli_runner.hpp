@@ -3,7 +3,9 @@
 // its own, and captures its exit status, stdout and stderr.
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -24,7 +26,20 @@ struct CliOutcome {
   std::string out, err;
 };
 
+// The binary's argv: storage for the strings and the pointers execve takes.
+struct CliArgv {
+  explicit CliArgv(const std::vector<std::string>& args) : storage(args) {
+    storage.insert(storage.begin(), EVODYN_BINARY);
+    for (auto& a : storage) pointers.push_back(a.data());
+    pointers.push_back(nullptr);
+  }
+  std::vector<std::string> storage;
+  std::vector<char*> pointers;
+};
+
 // Starts the binary with `args`, stdout and stderr going to the given files; returns at once.
+// SIGINT and SIGTERM start at their default action, whatever the test runner ignores (a
+// background job ignores SIGINT), so the tests that send them see what a user's shell sees.
 inline pid_t spawn_cli(const std::vector<std::string>& args, const std::filesystem::path& out,
                        const std::filesystem::path& err) {
   posix_spawn_file_actions_t actions;
@@ -32,23 +47,54 @@ inline pid_t spawn_cli(const std::vector<std::string>& args, const std::filesyst
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> storage = args;
-  storage.insert(storage.begin(), EVODYN_BINARY);
-  std::vector<char*> argv;
-  for (auto& a : storage) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t defaults;
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGINT);
+  sigaddset(&defaults, SIGTERM);
+  posix_spawnattr_setsigdefault(&attributes, &defaults);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
+  CliArgv argv(args);
   pid_t pid = -1;
-  EXPECT_EQ(posix_spawn(&pid, EVODYN_BINARY, &actions, nullptr, argv.data(), environ), 0);
+  EXPECT_EQ(posix_spawn(&pid, EVODYN_BINARY, &actions, &attributes, argv.pointers.data(), environ), 0);
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   return pid;
 }
 
-// Runs the binary with `args` to completion in `scratch`, where its output is captured.
-inline CliOutcome run_cli(const std::vector<std::string>& args, const std::filesystem::path& scratch) {
-  const pid_t pid = spawn_cli(args, scratch / "stdout", scratch / "stderr");
+inline CliOutcome wait_for_cli(pid_t pid, const std::filesystem::path& scratch) {
   int status = 0;
   waitpid(pid, &status, 0);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(scratch / "stdout"), read_file(scratch / "stderr")};
+}
+
+// Runs the binary with `args` to completion in `scratch`, where its output is captured.
+inline CliOutcome run_cli(const std::vector<std::string>& args, const std::filesystem::path& scratch) {
+  return wait_for_cli(spawn_cli(args, scratch / "stdout", scratch / "stderr"), scratch);
+}
+
+// The same with no file of the child allowed past `bytes` (RLIMIT_FSIZE, as `ulimit -f`):
+// a full disk without a full disk. posix_spawn cannot set a limit, so fork and exec; between
+// them the child only calls async-signal-safe functions.
+inline CliOutcome run_cli_with_file_size_limit(const std::vector<std::string>& args,
+                                               const std::filesystem::path& scratch, rlim_t bytes) {
+  const std::string out = (scratch / "stdout").string(), err = (scratch / "stderr").string();
+  CliArgv argv(args);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const rlimit limit{bytes, bytes};
+    const int in = open("/dev/null", O_RDONLY);
+    const int out_fd = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err_fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (in < 0 || out_fd < 0 || err_fd < 0 || dup2(in, STDIN_FILENO) < 0 || dup2(out_fd, STDOUT_FILENO) < 0 ||
+        dup2(err_fd, STDERR_FILENO) < 0 || setrlimit(RLIMIT_FSIZE, &limit) != 0)
+      _exit(127);
+    execve(EVODYN_BINARY, argv.pointers.data(), environ);
+    _exit(127);
+  }
+  EXPECT_GT(pid, 0);
+  return wait_for_cli(pid, scratch);
 }
 
 // Arguments separated by spaces (paths in tests have none).
