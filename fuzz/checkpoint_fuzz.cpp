@@ -4,22 +4,21 @@
 #include <cstdint>
 #include <string>
 
-#include "evodyn/experiment/experiment.hpp"
-#include "evodyn/tasks/task_list.hpp"
-#include "evodyn/run/checkpoint.hpp"
-#include "evodyn/config/config.hpp"
 #include "evodyn/base/error.hpp"
+#include "evodyn/experiment/experiment.hpp"
 #include "evodyn/ga/genetic_algorithm.hpp"
-#include "evodyn/eval/task.hpp"
+#include "evodyn/run/checkpoint.hpp"
+#include "evodyn/tasks/task_list.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   const std::string source = "fuzz/checkpoint.json";
   try {
     const evodyn::Checkpoint checkpoint = evodyn::parse_checkpoint(text, source);
-    const evodyn::Config config = evodyn::experiment_from_json(checkpoint.config, source, evodyn::shipped_task_kinds());
-    const auto task = evodyn::make_task(config);
-    evodyn::GeneticAlgorithm ga(evodyn::GaSettings::from_config(config), evodyn::make_encoding(config, *task), 1);
+    const auto catalog = evodyn::shipped_task_kinds();
+    const evodyn::Config config = evodyn::experiment_from_json(checkpoint.config, source, catalog);
+    const auto model = evodyn::load_task_model(config, catalog);
+    evodyn::GeneticAlgorithm ga(evodyn::ga_settings(config), evodyn::make_encoding(config, model->parameters()), 1);
     try {
       ga.restore_state(checkpoint.ga_state);
     } catch (const nlohmann::json::exception&) {
