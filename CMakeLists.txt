@@ -32,12 +32,14 @@ endif()
 
 include(cmake/evodyn_dependencies.cmake)
 include(cmake/evodyn_layer.cmake)
+include(cmake/evodyn_build_info.cmake)
 find_package(CLI11 REQUIRED)  # the CLI only
 
 # One library per layer; each sees only its own headers and those of the layers it links
 # (docs/ARCHITECTURE.md draws the graph). The GA, CTRNN and genome layers link no MuJoCo,
 # OSMesa or libpng.
 evodyn_layer(base       LIBS Threads::Threads)
+evodyn_build_info(evodyn_base)
 evodyn_layer(config     DEPENDS base LIBS nlohmann_json::nlohmann_json PRIVATE_LIBS PkgConfig::TOMLPP)
 evodyn_layer(genome     DEPENDS base)
 evodyn_layer(ctrnn      DEPENDS base)

@@ -230,7 +230,6 @@ TEST_F(Robustness, BadCommandLinesAreRefusedInOneLine) {
       {"--threads", evolve(kDejong, out, {"--threads", "two"})},
       {"--pause-after", evolve(kDejong, out, {"--pause-after", "-4"})},  // negative count
       {"juggle: unknown command", {"juggle"}},                          // unknown subcommand
-      {"subcommand", {}},                                               // none at all
       {"--config", {"evolve", "--out", out.string()}},                  // neither --config nor --resume
       {"--resume", {"evolve", "--resume", out.string(), "--seed", "3"}},  // config options on resume
   };

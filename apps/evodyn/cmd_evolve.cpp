@@ -6,6 +6,8 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "evodyn/base/shell_word.hpp"
+#include "evodyn/base/stop_request.hpp"
 #include "evodyn/run/evolution_run.hpp"
 
 namespace evodyn::cli {
@@ -42,11 +44,26 @@ std::string brief(double x) {
   return text;
 }
 
-void print_summary(const RunSummary& s) {
+std::string where_it_stands(const RunSummary& s) {
+  // Quoted as the shell needs, so the command can be pasted as it is.
+  const std::string continuation = "; continue with: evodyn evolve --resume " + shell_word(s.dir.string());
+  if (s.generations == 0) return "before generation 0 finished" + continuation;
+  return "after generation " + std::to_string(s.generations - 1) + " (" + std::to_string(s.trials) + " trials)" +
+         continuation;
+}
+
+// Scripts and schedulers read the last line of stderr and the exit status (130, 143).
+int report_stop(const RunSummary& s) {
+  std::fprintf(stderr, "evodyn: stopped by %s %s\n", signal_name(s.stopped_by), where_it_stands(s).c_str());
+  return exit_status_for(s.stopped_by);
+}
+
+// 0, or the exit status of a session a signal stopped.
+int print_summary(const RunSummary& s) {
+  if (s.stopped_by) return report_stop(s);
   if (!s.finished) {
-    std::cout << "paused after generation " << s.generations - 1 << " (" << s.trials
-              << " trials); continue with: evodyn evolve --resume " << s.dir.string() << "\n";
-    return;
+    std::cout << "paused " << where_it_stands(s) << "\n";
+    return 0;
   }
   std::cout << (s.was_already_finished ? "already finished: " : "finished: ") << s.stop_reason << "; "
             << s.trials << " trials, " << s.generations << " generations, " << duration_text(s.seconds)
@@ -56,6 +73,7 @@ void print_summary(const RunSummary& s) {
     std::cout << ", re-scored " << brief(*s.rescored_mean) << " +- " << brief(*s.rescored_std)
               << " over " << s.rescore_draws << " draws";
   std::cout << "; results in " << s.dir.string() << "\n";
+  return 0;
 }
 
 }  // namespace
@@ -78,11 +96,13 @@ Command evolve_command() {
                              "N >= 0"));
   app.add_flag("--quiet", o->quiet, "No progress line");
   return CommandRun([o] {
+    install_stop_handlers();  // its loops check for a stop request
     RunOptions options;
     if (o->experiment.threads) options.threads = static_cast<int>(*o->experiment.threads);
     options.pause_after_generations = o->pause_after;
     if (!o->quiet) options.progress = progress_line();
     options.warn = [](const std::string& message) { std::fprintf(stderr, "\nevodyn: warning: %s\n", message.c_str()); };
+    options.build = build_identity();
     const auto finish_line = [o] { if (!o->quiet && ::isatty(STDERR_FILENO)) std::fputc('\n', stderr); };
 
     if (!o->resume.empty()) {
@@ -91,8 +111,7 @@ Command evolve_command() {
         throw Error("--resume continues a run as it was configured: only --threads, --pause-after and --quiet may go with it");
       const RunSummary summary = resume_run(o->resume, tasks(), options);
       finish_line();
-      print_summary(summary);
-      return 0;
+      return print_summary(summary);
     }
     if (o->experiment.config_path.empty()) throw Error("evolve: give --config FILE or --resume DIR");
     Config config = o->experiment.load();
@@ -107,8 +126,7 @@ Command evolve_command() {
                                              "-seed" + std::to_string(config.get_int("run.seed")));
     const RunSummary summary = start_run(config, out, tasks(), options);
     finish_line();
-    print_summary(summary);
-    return 0;
+    return print_summary(summary);
   });
 }};
 }

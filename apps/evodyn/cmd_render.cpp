@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "evodyn/base/stop_request.hpp"
 #include "evodyn/base/error.hpp"
 #include "evodyn/experiment/experiment.hpp"
 #include "evodyn/render/render_episode.hpp"
@@ -55,6 +56,7 @@ Command render_command() {
                  "beside a running `evodyn evolve`")
       ->capture_default_str();
   return CommandRun([o] {
+    install_stop_handlers();  // its loops check for a stop request
     GenomeRecord genome = o->genome.load();
     if (o->lesion) {
       if (!genome.config.schema().find("task.sensors"))

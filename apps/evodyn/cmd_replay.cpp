@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "evodyn/base/stop_request.hpp"
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/base/error.hpp"
 #include "evodyn/replay/replay.hpp"
@@ -44,6 +45,7 @@ Command replay_command() {
   app.add_option("--duration", o->replay.duration, "Run length in time units (default: the task's)");
   app.add_flag("--lesion", o->replay.lesion_sensors, "Remove the sensory input");
   return CommandRun([o] {
+    install_stop_handlers();  // its loops check for a stop request
     const GenomeRecord genome = o->genome.load();
     for (const auto& s : o->starts) o->replay.starts.push_back(parse_numbers(s));
     o->replay.out = o->out;

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "evodyn/base/stop_request.hpp"
 #include "evodyn/eval/rescore.hpp"
 #include "evodyn/experiment/experiment.hpp"
 
@@ -27,6 +28,7 @@ Command score_command() {
                "Keep evolution-only settings (e.g. task.duration_jitter) as the run had them");
   app.add_flag("--json", o->json, "Print as JSON");
   return CommandRun([o] {
+    install_stop_handlers();  // its loops check for a stop request
     const GenomeRecord genome = o->genome.read();
     Config config = o->as_evolved ? genome.config : genome.config.for_scoring();
     o->genome.apply_overrides(config);

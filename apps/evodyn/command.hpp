@@ -33,6 +33,11 @@ Command analyze_behavior_command();
 Command analyze_clamp_command();
 Command analyze_gait_command();
 
+// "evodyn 0.1.0 (commit 1a2b3c4), MuJoCo 2.2.2": what `evodyn --version` prints.
+std::string version_text();
+// The same as {"evodyn", "commit", "mujoco"}: what result.json records as "build".
+nlohmann::json build_identity();
+
 // The tasks the CLI offers.
 inline TaskCatalog tasks() { return shipped_task_kinds(); }
 

@@ -1,8 +1,11 @@
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 
 #include "command.hpp"
 #include "evodyn/base/error.hpp"
+#include "evodyn/base/stop_request.hpp"
+#include "evodyn/io/atomic_file.hpp"
 #include "evodyn/experiment/experiment.hpp"
 
 namespace evodyn::cli {
@@ -21,6 +24,16 @@ void report(const char* kind, std::string message) {
   for (char& c : message)
     if (c == '\n' || c == '\r') c = ' ';
   std::fprintf(stderr, "evodyn: %s: %s\n", kind, message.c_str());
+}
+
+// `evodyn` alone: the commands, one line each, as `git` lists its own.
+void print_command_list(const std::vector<Command>& all) {
+  std::size_t width = 0;
+  for (const auto& command : all) width = std::max(width, command.name.size());
+  std::printf("usage: evodyn <command> [options]   (evodyn <command> --help lists its options)\n\ncommands:\n");
+  for (const auto& command : all)
+    std::printf("  %-*s  %s\n", static_cast<int>(width), command.name.c_str(), command.summary.c_str());
+  std::printf("\nevodyn --version prints the version, its commit and the MuJoCo release.\n");
 }
 
 }  // namespace
@@ -68,11 +81,23 @@ GenomeRecord GenomeOptions::load() const {
 
 int main(int argc, char** argv) {
   using namespace evodyn::cli;
+  evodyn::report_writes_past_file_size_limit();
+  const std::vector<Command> all = commands();
+  if (argc == 1) {
+    print_command_list(all);
+    return 1;  // as git: no command is not a success a script should take for one
+  }
   CLI::App app{"evodyn: evolve continuous-time recurrent neural network controllers for MuJoCo bodies"};
   app.require_subcommand(1);
-  std::vector<std::pair<CLI::App*, CommandRun>> runs;
+  app.set_version_flag("--version", version_text(), "Print evodyn's version, its commit and the MuJoCo release");
+  struct Parsed {
+    CLI::App* app;
+    std::string name;
+    CommandRun run;
+  };
+  std::vector<Parsed> runs;
   // A name "parent child" nests: "analyze gait" is `evodyn analyze gait`.
-  for (auto& command : commands()) {
+  for (const auto& command : all) {
     CLI::App* parent = &app;
     std::string name = command.name;
     if (const auto space = name.find(' '); space != std::string::npos) {
@@ -87,7 +112,7 @@ int main(int argc, char** argv) {
       }
     }
     CLI::App* sub = parent->add_subcommand(name, command.summary);
-    runs.emplace_back(sub, command.setup(*sub));
+    runs.push_back({sub, command.name, command.setup(*sub)});
   }
   try {
     app.parse(argc, argv);
@@ -102,9 +127,19 @@ int main(int argc, char** argv) {
     report("error", std::string(e.what()) + " (--help lists the options)");
     return e.get_exit_code();
   }
+  std::string running;
   try {
-    for (auto& [sub, run] : runs)
-      if (sub->parsed()) return run();
+    for (auto& command : runs)
+      if (command.app->parsed()) {
+        running = command.name;
+        return command.run();
+      }
+  } catch (const evodyn::StopRequested& stop) {
+    // The commands that install the stop handlers check them; `evolve` reports its own stop
+    // (where the run can resume), the others (replay, render, score) leave only whole files.
+    std::fprintf(stderr, "evodyn: %s stopped by %s before it finished; no file was left half-written\n",
+                 running.c_str(), evodyn::signal_name(stop.signal()));
+    return evodyn::exit_status_for(stop.signal());
   } catch (const evodyn::Error& e) {
     report("error", e.what());
     return 1;

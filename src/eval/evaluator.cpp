@@ -6,10 +6,14 @@
 #include <mutex>
 #include <thread>
 
+#include "evodyn/base/stop_request.hpp"
+
 namespace evodyn {
 
 double evaluate_guarded(const TaskModel& model, Episode& episode, std::span<const double> params, std::uint64_t seed,
                         bool& diverged) {
+  // Between genomes, so a stop request ends a long batch promptly and no result is half-made.
+  throw_if_stop_requested();
   Rng rng(seed);
   try {
     diverged = false;

@@ -19,6 +19,7 @@
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/base/error.hpp"
 #include "evodyn/base/number_format.hpp"
+#include "evodyn/base/read_file.hpp"
 
 extern char** environ;
 
@@ -173,6 +174,13 @@ void write_panel(std::ostream& gp, const Figure& f, std::size_t panel, const fs:
   gp << "\n";
 }
 
+// A PNG file ends with its IEND chunk. gnuplot does not notice when the system refuses its
+// writes (a full disk, the file-size limit) and exits 0 over a truncated file.
+bool is_whole_png(const std::string& bytes) {
+  static constexpr char kEnd[] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', '\xae', 'B', '`', '\x82'};
+  return bytes.size() > sizeof kEnd && bytes.compare(bytes.size() - sizeof kEnd, sizeof kEnd, kEnd, sizeof kEnd) == 0;
+}
+
 }  // namespace
 
 bool gnuplot_available() {
@@ -193,11 +201,13 @@ void save_png(const fs::path& path, const std::vector<Figure>& panels, int width
     throw Error(path.string() + ": cannot write figure: folder " + folder_of_output.string() + " does not exist");
   if (!gnuplot_available()) throw Error(path.string() + ": cannot draw figures: gnuplot (with pngcairo) not found");
 
+  // gnuplot draws into the temporary folder; evodyn writes the output itself, so a refused
+  // write names the output and the system's reason as every other output does.
   const TemporaryFolder folder;
-  const fs::path partial = path.string() + ".tmp.png";
+  const fs::path drawn = folder.path() / "figure.png";
   std::ostringstream gp;
   gp << "set terminal pngcairo noenhanced size " << width << "," << height << "\n";
-  gp << "set output " << quoted(partial.string()) << "\n";
+  gp << "set output " << quoted(drawn.string()) << "\n";
   if (panels.size() > 1) gp << "set multiplot layout " << panels.size() << ",1\n";
   for (std::size_t p = 0; p < panels.size(); ++p) write_panel(gp, panels[p], p, folder.path());
   if (panels.size() > 1) gp << "unset multiplot\n";
@@ -208,14 +218,13 @@ void save_png(const fs::path& path, const std::vector<Figure>& panels, int width
   write_file_atomically(script, gp.str());
   const int status = run_gnuplot(script, log);
   std::error_code ignored;
-  if (status != 0 || !fs::exists(partial) || fs::file_size(partial, ignored) == 0) {
-    fs::remove(partial, ignored);
+  if (status != 0 || !fs::exists(drawn) || fs::file_size(drawn, ignored) == 0)
     throw Error(path.string() + ": gnuplot: " + first_error_line(log));
-  }
-  if (std::rename(partial.c_str(), path.c_str()) != 0) {
-    fs::remove(partial, ignored);
-    throw Error(path.string() + ": cannot rename the figure into place");
-  }
+  const std::string png = read_file(drawn);
+  if (!is_whole_png(png))
+    throw Error(path.string() + ": gnuplot's drawing came out truncated (is " + folder.path().parent_path().string() +
+                " full, or the file-size limit too low?)");
+  write_file_atomically(path, png);
 }
 
 void save_png(const fs::path& path, const Figure& figure) {

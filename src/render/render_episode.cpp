@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "evodyn/base/error.hpp"
+#include "evodyn/base/stop_request.hpp"
+#include "evodyn/io/atomic_file.hpp"
 #include "evodyn/render/png_file.hpp"
 #include "evodyn/render/video_writer.hpp"
 
@@ -59,10 +61,12 @@ class FrameRecorder : public StepObserver {
     } else {
       summary_.video_skipped = "disabled (--no-video)";
     }
-    if (film.frames_every > 0) std::filesystem::create_directories(out / "frames");
+    if (film.frames_every > 0) create_output_folder(out / "frames");
   }
 
   void on_step(const mjModel* model, const mjData* data, double time) override {
+    // Every step, so a stop is prompt; unwinding abandons the video and leaves whole frames only.
+    throw_if_stop_requested();
     if (!renderer_) {
       renderer_ = std::make_unique<OffscreenRenderer>(model, render_);
       camera_.emplace(model, camera_settings_);
@@ -171,6 +175,7 @@ FilmSummary render_episode(const TaskModel& model, std::span<const double> param
   if (!(film.speed > 0.0)) throw Error("render: --speed must be positive");
   if (film.duration < 0.0) throw Error("render: --duration must be >= 0");
   if (film.frames_every < 0) throw Error("render: --frames-every must be >= 0");
+  create_output_folder(out);
 
   const auto episode = model.start_episode();
   TimeSpan span;
@@ -181,7 +186,6 @@ FilmSummary render_episode(const TaskModel& model, std::span<const double> param
   const double interval = film.speed / film.fps;
   const int frames = static_cast<int>(std::floor(length / interval + 1e-6)) + 1;
 
-  std::filesystem::create_directories(out);
   FrameRecorder recorder(render, camera, film, frames, span.steps(), out);
   Rng rng(seed);
   episode->play(params, rng, trial, recorder);

@@ -7,6 +7,7 @@
 
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/base/number_format.hpp"
+#include "evodyn/base/stop_request.hpp"
 #include "evodyn/io/plot.hpp"
 #include "evodyn/replay/replay.hpp"
 #include "evodyn/tasks/chemotaxis/trace.hpp"
@@ -92,6 +93,7 @@ void replay_chemotaxis(const GenomeRecord& genome, const ReplayOptions& options)
   double squared = 0.0;
   int within = 0;
   for (std::size_t k = 0; k < starts.size(); ++k) {
+    throw_if_stop_requested();  // nothing is written until every trial has been played
     Rng rng = play_rng(options.seed, k);
     traces.push_back(trace_chemotaxis_trial(episode, starts[k], rng, steps));
     const double d = traces.back().distance.back();
@@ -116,6 +118,7 @@ void replay_chemotaxis(const GenomeRecord& genome, const ReplayOptions& options)
     if (options.warn) options.warn("gnuplot not found, figures skipped");
     return;
   }
+  throw_if_stop_requested();
   std::ostringstream title;
   title << "Chemotaxis: " << starts.size() << " starts, " << within << " end within " << radius << " px";
   save_png(options.out / "trajectories.png", trajectory_figure(model.arena(), starts, traces, title.str()));

@@ -9,6 +9,7 @@
 #include "evodyn/analysis/gait.hpp"
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/base/number_format.hpp"
+#include "evodyn/base/stop_request.hpp"
 #include "evodyn/io/plot.hpp"
 #include "evodyn/replay/replay.hpp"
 #include "evodyn/tasks/walker/task.hpp"
@@ -71,6 +72,7 @@ void replay_walker(const GenomeRecord& genome, const ReplayOptions& options) {
   nlohmann::json walks = nlohmann::json::array();
   std::vector<WalkTrace> recordings;
   for (int k = 0; k < count; ++k) {
+    throw_if_stop_requested();  // between whole files
     Rng rng(stream_seed(options.seed, 0, static_cast<std::uint64_t>(k)));
     std::span<const double> fractions;
     if (!options.starts.empty()) fractions = options.starts[k];
@@ -99,6 +101,7 @@ void replay_walker(const GenomeRecord& genome, const ReplayOptions& options) {
     return;
   }
   for (int k = 0; k < count; ++k) {
+    throw_if_stop_requested();
     const WalkTrace& walk = recordings[k];
     const std::string suffix = "_" + std::to_string(k) + ".png";
     save_png(options.out / ("velocity" + suffix), velocity_figure(walk));

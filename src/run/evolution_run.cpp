@@ -2,12 +2,14 @@
 #include <cmath>
 
 #include "evodyn/base/error.hpp"
+#include "evodyn/base/stop_request.hpp"
 #include "evodyn/config/config_toml.hpp"
 #include "evodyn/eval/evaluator.hpp"
 #include "evodyn/experiment/experiment.hpp"
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/run/checkpoint.hpp"
 #include "evodyn/run/evolution_run.hpp"
+#include "evodyn/run/run_folder.hpp"
 #include "evodyn/run/run_outputs.hpp"
 
 namespace evodyn {
@@ -48,6 +50,7 @@ class EvolutionRun {
       throw Error(source.string() + ": corrupt checkpoint: GA state: " + e.what());
     }
     history_ = checkpoint.history;
+    checkpointed_generations_ = history_.size();
     zooms_ = checkpoint.zooms;
     earlier_seconds_ = checkpoint.seconds;
   }
@@ -60,6 +63,18 @@ class EvolutionRun {
   }
 
   RunSummary run() {
+    try {
+      return run_generations();
+    } catch (const StopRequested& stop) {
+      // Whatever the session did after its last checkpoint is dropped: a resume redoes it identically.
+      RunSummary s = summary(false);
+      s.stopped_by = stop.signal();
+      return s;
+    }
+  }
+
+ private:
+  RunSummary run_generations() {
     for (std::int64_t session_generations = 1;; ++session_generations) {
       evaluate_generation();
       history_.push_back({ga_.stats(), elapsed()});
@@ -77,6 +92,7 @@ class EvolutionRun {
         write_file_atomically(dir_ / "dpe.log", dpe_log(zooms_));
       }
       save_checkpoint(false, nullptr);
+      throw_if_stop_requested();
       if (options_.pause_after_generations > 0 && session_generations >= options_.pause_after_generations) {
         write_structures(dir_ / "structures.json", ga_, genome_config());
         return summary(false);
@@ -84,7 +100,6 @@ class EvolutionRun {
     }
   }
 
- private:
   void evaluate_generation() {
     const std::vector<std::size_t> indices = ga_.needs_evaluation();
     const auto run_seed = static_cast<std::uint64_t>(config_.get_int("run.seed"));
@@ -156,7 +171,7 @@ class EvolutionRun {
       if (options_.warn) options_.warn(figure);
     }
     s.seconds = elapsed();
-    const nlohmann::json result = {{"stop_reason", s.stop_reason}, {"generations", s.generations},
+    nlohmann::json result = {{"stop_reason", s.stop_reason}, {"generations", s.generations},
                                    {"trials", s.trials}, {"seconds", s.seconds}, {"threads", evaluator_->workers()},
                                    {"best", {{"selected_fitness", s.selected_error},
                                              {"best_single_draw", ga_.best_ever().error},
@@ -164,6 +179,7 @@ class EvolutionRun {
                                              {"candidate_means", candidate_means},
                                              {"generation", best.generation}, {"rescored", rescored}}},
                                    {"figure", figure}};
+    if (!options_.build.is_null()) result["build"] = options_.build;
     save_checkpoint(true, result);
     write_file_atomically(dir_ / "result.json", result.dump(2) + "\n");
     return s;
@@ -174,8 +190,10 @@ class EvolutionRun {
     s.dir = dir_;
     s.finished = finished;
     s.stop_reason = finished ? ga_.stop_reason() : "paused";
-    s.generations = static_cast<std::int64_t>(history_.size());
-    s.trials = ga_.trials();
+    // An unfinished run is where its checkpoint is: the generations after it are redone on resume.
+    const std::size_t generations = finished ? history_.size() : checkpointed_generations_;
+    s.generations = static_cast<std::int64_t>(generations);
+    s.trials = generations == 0 ? 0 : history_[generations - 1].stats.trials;
     s.seconds = elapsed();
     s.selected_error = ga_.best_ever().error;
     return s;
@@ -191,10 +209,11 @@ class EvolutionRun {
 
   GenomeRecord best_record() const { return genome_record(ga_.best_ever(), ga_.encoding(), genome_config()); }
 
-  void save_checkpoint(bool finished, const nlohmann::json& result) const {
+  void save_checkpoint(bool finished, const nlohmann::json& result) {
     Checkpoint c{config_.to_json(), ga_.save_state(), history_, zooms_, elapsed(), finished, result};
     c.fingerprint = fingerprint_;
     write_checkpoint(dir_ / "checkpoint.json", c);
+    checkpointed_generations_ = history_.size();
   }
 
   // The files the config names, for the message of a changed fingerprint.
@@ -220,6 +239,7 @@ class EvolutionRun {
   int threads_;
   std::unique_ptr<Evaluator> evaluator_;
   std::vector<LogRow> history_;
+  std::size_t checkpointed_generations_ = 0;  // rows of history_ the checkpoint on disk holds
   std::vector<DpeZoom> zooms_;
   double earlier_seconds_ = 0.0;
   Clock::time_point session_start_;
@@ -254,9 +274,7 @@ RunSummary summary_of_finished(const Checkpoint& c, const fs::path& dir, const f
 }  // namespace
 
 RunSummary start_run(const Config& config, const fs::path& dir, TaskCatalog catalog, const RunOptions& options) {
-  if (fs::exists(dir / "checkpoint.json"))
-    throw Error(dir.string() + ": already holds a run; continue it with --resume " + dir.string() +
-                " or choose another --out");
+  check_new_run_folder(dir);
   EvolutionRun run(config, dir, catalog, options);  // a bad task config fails here, before the folder exists
   std::error_code error;
   fs::create_directories(dir, error);

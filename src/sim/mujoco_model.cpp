@@ -31,6 +31,8 @@ void install_mujoco_handlers() {
 
 std::size_t mujoco_warning_count() { return warnings.load(); }
 
+const char* mujoco_version() { return mj_versionString(); }
+
 std::filesystem::path resolve_model_path(const std::string& path) {
   std::filesystem::path given(path);
   if (std::filesystem::exists(given)) return given;

@@ -28,7 +28,9 @@ class Evaluator {
 // threads <= 0: one per hardware core. threads == 1: evaluates on the calling thread.
 std::unique_ptr<Evaluator> make_evaluator(TaskModelPtr model, int threads);
 
-// Scores one genome on one episode, turning a divergence into the model's worst error.
+// Scores one genome on one episode, turning a divergence into the model's worst error. Throws
+// StopRequested (base/stop_request.hpp) before it starts once a stop was requested: a batch then
+// ends early, and its errors are not used.
 double evaluate_guarded(const TaskModel& model, Episode& episode, std::span<const double> params, std::uint64_t seed,
                         bool& diverged);
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
@@ -29,14 +30,18 @@ struct RunOptions {
   std::int64_t pause_after_generations = 0;
   std::function<void(const RunProgress&)> progress;
   std::function<void(const std::string&)> warn;  // non-fatal problems (e.g. a figure that could not be drawn)
+  // Recorded in result.json as "build" when not null: which program made the results (the CLI
+  // gives its version, commit and MuJoCo release; the run layer knows no MuJoCo).
+  nlohmann::json build;
 };
 
 struct RunSummary {
   std::filesystem::path dir;
-  bool finished = false;          // false: paused, resume to continue
+  bool finished = false;          // false: paused or stopped, resume to continue
   bool was_already_finished = false;
+  int stopped_by = 0;             // the signal whose stop request ended the session (SIGINT, SIGTERM), or 0
   std::string stop_reason;
-  std::int64_t generations = 0;
+  std::int64_t generations = 0;   // unfinished runs: the generations the checkpoint holds, where a resume goes on
   std::int64_t trials = 0;
   double seconds = 0.0;
   double selected_error = 0.0;  // the single noisy draw that made the best genome the best
@@ -46,7 +51,8 @@ struct RunSummary {
 };
 
 // Starts a run in `dir` (created if missing; must not already hold a run); `catalog` holds the
-// config's task kind.
+// config's task kind. A stop request (base/stop_request.hpp) ends the session at the next
+// genome or generation boundary; the folder then holds the last checkpoint, as after a pause.
 RunSummary start_run(const Config& config, const std::filesystem::path& dir, TaskCatalog catalog,
                      const RunOptions& options);
 // Continues the run in `dir` from its checkpoint; a finished run is reported as it ended.

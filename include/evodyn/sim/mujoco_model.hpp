@@ -26,6 +26,8 @@ using SharedModel = std::shared_ptr<const mjModel>;
 
 void install_mujoco_handlers();
 std::size_t mujoco_warning_count();
+// The MuJoCo release this program runs on (mj_versionString(), e.g. "2.2.2").
+const char* mujoco_version();
 
 // Resolves a model path: as given if it exists, else a bare name in the shipped mjcf/ folder
 // (base/data_dir.hpp).
