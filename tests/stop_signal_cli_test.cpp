@@ -1,7 +1,8 @@
 // SIGINT and SIGTERM sent to a running `evodyn evolve`: the run stops at a genome or
 // generation boundary, says in one line where it stopped and how to continue, exits as
 // shells expect (130, 143), and a resume ends with the files of an uninterrupted run. A
-// second signal stops it at once, still leaving no temporary or torn file.
+// second signal stops it at once, still leaving no temporary or torn file. A render stopped
+// the same way leaves whole frames only: no video, no filmstrip, no temporary.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -11,6 +12,8 @@
 
 #include "evodyn/base/read_file.hpp"
 #include "support/cli_runner.hpp"
+#include "support/experiments.hpp"
+#include "support/genome_files.hpp"
 #include "support/run_folders.hpp"
 
 namespace {
@@ -44,10 +47,14 @@ class StopSignals : public evodyn::testing::CliTest {
   // Starts the run into `dir`, waits until its log holds three generations, sends `signals` one
   // after another and waits for the process; its raw wait status.
   int interrupt(const fs::path& dir, const std::vector<int>& signals) {
-    const pid_t pid = evodyn::testing::spawn_cli(start_args(dir), root_ / "stdout", root_ / "stderr");
+    return interrupt(start_args(dir), [&] { return generations_logged(dir) >= 3; }, signals);
+  }
+
+  template <class Ready>
+  int interrupt(const std::vector<std::string>& args, Ready ready, const std::vector<int>& signals) {
+    const pid_t pid = evodyn::testing::spawn_cli(args, root_ / "stdout", root_ / "stderr");
     const auto give_up = Clock::now() + std::chrono::minutes(5);
-    while (generations_logged(dir) < 3 && Clock::now() < give_up)
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    while (!ready() && Clock::now() < give_up) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     for (int signal : signals) ::kill(pid, signal);
     int status = 0;
     waitpid(pid, &status, 0);
@@ -58,7 +65,7 @@ class StopSignals : public evodyn::testing::CliTest {
     EXPECT_TRUE(evodyn::testing::temporary_files(dir).empty());
     for (const auto& entry : fs::directory_iterator(dir))
       if (entry.path().extension() == ".json")
-        EXPECT_NO_THROW((void)nlohmann::json::parse(evodyn::read_file(entry.path()))) << entry.path();
+        EXPECT_TRUE(nlohmann::json::accept(evodyn::read_file(entry.path()))) << entry.path();
   }
 
   void expect_resume_matches_whole(const fs::path& dir) {
@@ -104,6 +111,25 @@ TEST_F(StopSignals, ASecondSigintStopsAtOnceWithoutATornFile) {
   EXPECT_TRUE(ended_by_signal || exited_stopped) << status;
   expect_whole_files(dir);
   expect_resume_matches_whole(dir);
+}
+
+TEST_F(StopSignals, ARenderStoppedBySigintLeavesWholeFramesOnly) {
+  evodyn::Config config = evodyn::testing::defaults("chemotaxis");
+  config.set("task.architecture", std::string("single5"));
+  const fs::path genome =
+      evodyn::testing::write_genome_file(root_ / "genome.json", evodyn::testing::random_genome(config, 3));
+  const fs::path out = root_ / "film";
+  // Slow motion: far more frames than the test waits for.
+  const int status = interrupt({"render", "--genome", genome.string(), "--out", out.string(), "--width", "96",
+                                "--height", "72", "--fps", "30", "--speed", "0.5", "--frames-every", "1"},
+                               [&] { return fs::exists(out / "frames" / "frame_00002.png"); }, {SIGINT});
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(evodyn::read_file(root_ / "stderr"),
+            "evodyn: render stopped by SIGINT before it finished; no file was left half-written\n");
+  EXPECT_TRUE(evodyn::testing::temporary_files(out).empty());
+  EXPECT_FALSE(fs::exists(out / "video.mp4"));
+  EXPECT_FALSE(fs::exists(out / "filmstrip.png"));
 }
 
 }  // namespace
