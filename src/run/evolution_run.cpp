@@ -172,13 +172,13 @@ class EvolutionRun {
     }
     s.seconds = elapsed();
     nlohmann::json result = {{"stop_reason", s.stop_reason}, {"generations", s.generations},
-                                   {"trials", s.trials}, {"seconds", s.seconds}, {"threads", evaluator_->workers()},
-                                   {"best", {{"selected_fitness", s.selected_error},
-                                             {"best_single_draw", ga_.best_ever().error},
-                                             {"chosen_rank", s.chosen_rank},
-                                             {"candidate_means", candidate_means},
-                                             {"generation", best.generation}, {"rescored", rescored}}},
-                                   {"figure", figure}};
+                             {"trials", s.trials}, {"seconds", s.seconds}, {"threads", evaluator_->workers()},
+                             {"best", {{"selected_fitness", s.selected_error},
+                                       {"best_single_draw", ga_.best_ever().error},
+                                       {"chosen_rank", s.chosen_rank},
+                                       {"candidate_means", candidate_means},
+                                       {"generation", best.generation}, {"rescored", rescored}}},
+                             {"figure", figure}};
     if (!options_.build.is_null()) result["build"] = options_.build;
     save_checkpoint(true, result);
     write_file_atomically(dir_ / "result.json", result.dump(2) + "\n");
