@@ -1,5 +1,6 @@
 // `evodyn --version` names the build (version, commit, MuJoCo release) that result.json
-// records too, and `evodyn` alone lists the commands, one line each.
+// records too, and `evodyn` alone lists the commands, one line each. What the CLI prints must
+// reach stdout: on a full disk it fails instead of exiting 0 over a cut-off output.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -46,6 +47,16 @@ TEST_F(Version, NoArgumentsListsEveryCommandOnALineOfItsOwn) {
     EXPECT_NE(at, std::string::npos) << command << " in:\n" << o.out;
   }
   EXPECT_NE(o.out.find("--version"), std::string::npos);
+}
+
+TEST_F(Version, StdoutOnAFullDeviceFailsInOneLine) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  const pid_t pid = evodyn::testing::spawn_cli({"--version"}, "/dev/full", root_ / "stderr");
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  EXPECT_EQ(evodyn::read_file(root_ / "stderr"), "evodyn: error: stdout: cannot write: No space left on device\n");
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <iostream>
 
 #include "command.hpp"
 #include "evodyn/base/error.hpp"
@@ -34,6 +37,17 @@ void print_command_list(const std::vector<Command>& all) {
   for (const auto& command : all)
     std::printf("  %-*s  %s\n", static_cast<int>(width), command.name.c_str(), command.summary.c_str());
   std::printf("\nevodyn --version prints the version, its commit and the MuJoCo release.\n");
+}
+
+// stdout redirected to a file on a full disk fails at the latest when it is flushed: a cut-off
+// listing or JSON must not end with status 0.
+int with_stdout_written(int status) {
+  std::cout.flush();
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
+    report("error", std::string("stdout: cannot write: ") + std::strerror(errno));
+    return 1;
+  }
+  return status;
 }
 
 }  // namespace
@@ -79,9 +93,10 @@ GenomeRecord GenomeOptions::load() const {
 
 }  // namespace evodyn::cli
 
-int main(int argc, char** argv) {
-  using namespace evodyn::cli;
-  evodyn::report_writes_past_file_size_limit();
+namespace evodyn::cli {
+namespace {
+
+int run_command_line(int argc, char** argv) {
   const std::vector<Command> all = commands();
   if (argc == 1) {
     print_command_list(all);
@@ -148,4 +163,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   return 1;
+}
+
+}  // namespace
+}  // namespace evodyn::cli
+
+int main(int argc, char** argv) {
+  evodyn::report_writes_past_file_size_limit();
+  return evodyn::cli::with_stdout_written(evodyn::cli::run_command_line(argc, argv));
 }
