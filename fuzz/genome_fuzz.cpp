@@ -5,16 +5,15 @@
 #include <string>
 
 #include "evodyn/base/error.hpp"
+#include "evodyn/config/json_text.hpp"
 #include "evodyn/experiment/experiment.hpp"
 #include "evodyn/tasks/task_list.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const auto json = nlohmann::json::parse(text);
+    const auto json = evodyn::parse_json_text(text, "fuzz.json: ");  // as parse_json_file reads it
     (void)evodyn::genome_from_json(json, "fuzz.json", evodyn::shipped_task_kinds());
-  } catch (const nlohmann::json::parse_error&) {
-    // parse_json_file turns this into "not valid JSON (byte N)" before the genome is read.
   } catch (const evodyn::Error&) {
     // Rejected with a message: the expected outcome for bad input.
   }

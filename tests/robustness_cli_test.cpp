@@ -164,6 +164,10 @@ TEST_F(Robustness, BadGenomeFilesAreRefusedNamingTheFile) {
     edit(j);
     return j.dump();
   };
+  // nlohmann throws out_of_range, not parse_error, for a number beyond a double (found by checkpoint_fuzz).
+  std::string huge_fitness = edited([](json& j) { j["fitness"] = 1; });
+  const std::string fitness_one = "\"fitness\":1,";
+  huge_fitness.replace(huge_fitness.find(fitness_one), fitness_one.size(), "\"fitness\":1e999,");
   const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
       {"not JSON", "{\"bits\": \"0101\"", "not valid JSON"},
       {"not an object", "[1, 2, 3]", "not a genome file"},
@@ -175,6 +179,7 @@ TEST_F(Robustness, BadGenomeFilesAreRefusedNamingTheFile) {
       {"field of the wrong type", edited([](json& j) { j["fitness"] = "good"; }), "malformed"},
       {"config inside invalid", edited([](json& j) { j["config"]["ga.mutation_rate"] = 5; }), "ga.mutation_rate"},
       {"config of an unknown task", edited([](json& j) { j["config"]["task.name"] = "juggling"; }), "juggling"},
+      {"number too large for a double", huge_fitness, "number overflow"},
   };
   int n = 0;
   for (const auto& [label, text, what] : cases) {
@@ -210,6 +215,7 @@ TEST_F(Robustness, BadCheckpointsAreRefusedNamingTheFile) {
       {"wrong shape: GA population", edited([](json& j) { j["ga"]["population"] = json::array(); }), "GA state"},
       {"mismatching config", edited([](json& j) { j["config"]["encoding.bits_per_parameter"] = 8; }), "GA state"},
       {"invalid config", edited([](json& j) { j["config"]["ga.population_size"] = -3; }), "ga.population_size"},
+      {"number too large for a double", "{\"format\": \"evodyn-checkpoint\", \"seconds\": 4.8e999}", "number overflow"},
   };
   const std::string log = evodyn::read_file(dir / "log.csv");
   for (const auto& [label, bad, what] : cases) {

@@ -2,6 +2,7 @@
 
 #include "evodyn/base/read_file.hpp"
 #include "evodyn/base/error.hpp"
+#include "evodyn/config/json_text.hpp"
 
 namespace evodyn {
 
@@ -61,12 +62,7 @@ GenomeRecord parse_genome(const nlohmann::json& j, const std::string& source, co
 }
 
 nlohmann::json parse_json_file(const std::filesystem::path& path) {
-  const std::string text = read_file(path);
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error(path.string() + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
-  }
+  return parse_json_text(read_file(path), path.string() + ": ");
 }
 
 }  // namespace evodyn

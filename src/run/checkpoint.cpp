@@ -1,6 +1,7 @@
 #include "evodyn/run/checkpoint.hpp"
 
 #include "evodyn/base/read_file.hpp"
+#include "evodyn/config/json_text.hpp"
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/base/error.hpp"
 
@@ -26,12 +27,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
 }
 
 Checkpoint parse_checkpoint(const std::string& text, const std::string& source) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error(source + ": corrupt checkpoint: not valid JSON (byte " + std::to_string(e.byte) + ")");
-  }
+  const nlohmann::json j = parse_json_text(text, source + ": corrupt checkpoint: ");
   // Compared as JSON values: a "format" or "version" of the wrong type is just a mismatch.
   if (!j.is_object() || !j.contains("format") || j["format"] != kFormat)
     throw Error(source + ": not an evodyn checkpoint");
