@@ -11,6 +11,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(EVODYN_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(EVODYN_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(EVODYN_MPI "Evaluate across Open MPI ranks when libopenmpi-dev is installed" ON)
 option(EVODYN_FUZZ "Build the libFuzzer harnesses in fuzz/ (needs clang)" OFF)
 set(EVODYN_SANITIZE "" CACHE STRING "Sanitizers: '' (none), 'address' (ASan+UBSan) or 'thread' (TSan)")
 
@@ -54,12 +55,18 @@ evodyn_layer(body       DEPENDS base PRIVATE_LIBS tinyxml2::tinyxml2)
 evodyn_layer(analysis   DEPENDS tasks io)
 evodyn_layer(replay     DEPENDS analysis tasks io)
 evodyn_layer(render     DEPENDS sim eval io PRIVATE_LIBS PkgConfig::OSMESA PNG::PNG)
+if(EVODYN_WITH_MPI)
+  evodyn_layer(cluster  DEPENDS experiment eval PRIVATE_LIBS MPI::MPI_CXX
+                        SOURCES cluster.cpp launcher.cpp mpi_evaluator.cpp transport.cpp worker.cpp)
+else()
+  evodyn_layer(cluster  DEPENDS experiment eval SOURCES launcher.cpp without_mpi.cpp)
+endif()
 
 # Everything, for programs that use the whole toolkit.
 add_library(evodyn_all INTERFACE)
 set_target_properties(evodyn_all PROPERTIES EXPORT_NAME evodyn)
 target_link_libraries(evodyn_all INTERFACE evodyn_run evodyn_tasks evodyn_body evodyn_analysis evodyn_replay
-  evodyn_render)
+  evodyn_render evodyn_cluster)
 add_library(evodyn::evodyn ALIAS evodyn_all)
 
 # The shipped MJCF and configs, where the programs of this build find them (base/data_dir.hpp):
@@ -86,6 +93,9 @@ if(EVODYN_BUILD_TESTS)
     target_link_libraries(${test_name} PRIVATE evodyn::evodyn GTest::gtest_main)
     target_compile_definitions(${test_name} PRIVATE EVODYN_BINARY="$<TARGET_FILE:evodyn>"
                                                     EVODYN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    if(EVODYN_WITH_MPI)
+      target_compile_definitions(${test_name} PRIVATE EVODYN_MPIRUN="${MPIEXEC_EXECUTABLE}")
+    endif()
     add_dependencies(${test_name} evodyn)
     gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   endforeach()

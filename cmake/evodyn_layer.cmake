@@ -1,14 +1,18 @@
-# evodyn_layer(NAME [DEPENDS layer...] [LIBS target...] [PRIVATE_LIBS target...])
+# evodyn_layer(NAME [DEPENDS layer...] [LIBS target...] [PRIVATE_LIBS target...] [SOURCES file...])
 #
-# The library evodyn_NAME (evodyn::NAME) of the sources in src/NAME/, whose public headers are
+# The library evodyn_NAME (evodyn::NAME) of the sources in src/NAME/ (or the SOURCES named there), whose public headers are
 # include/evodyn/NAME/. A layer's include path holds its own header folder and, through the
 # layers it depends on, theirs, and nothing else: an #include of a layer it does not depend on
 # fails to compile, so the dependency graph of docs/ARCHITECTURE.md is enforced by the build.
 set(EVODYN_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 
 function(evodyn_layer name)
-  cmake_parse_arguments(LAYER "" "" "DEPENDS;LIBS;PRIVATE_LIBS" ${ARGN})
-  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  cmake_parse_arguments(LAYER "" "" "DEPENDS;LIBS;PRIVATE_LIBS;SOURCES" ${ARGN})
+  if(LAYER_SOURCES)
+    list(TRANSFORM LAYER_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/src/${name}/ OUTPUT_VARIABLE sources)
+  else()
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  endif()
   add_library(evodyn_${name} STATIC ${sources})
   set_target_properties(evodyn_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
   set(view ${CMAKE_BINARY_DIR}/layers/${name})

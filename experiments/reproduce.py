@@ -10,6 +10,7 @@ Python 3 standard library only; figures through gnuplot.
 import argparse
 import fnmatch
 import os
+import shlex
 import subprocess
 import sys
 import time
@@ -41,6 +42,9 @@ def arguments():
                         "covers every finished run")
     p.add_argument("--jobs", type=int, default=1, help="evolution runs at a time (threads are shared among them)")
     p.add_argument("--evodyn", default="build/bin/evodyn", help="the evodyn binary")
+    p.add_argument("--launcher", default="", metavar="COMMAND",
+                   help="start each evolution and scoring as one MPI job, e.g. 'mpirun -n 8 --hostfile hosts' "
+                        "(--jobs of them at a time; each rank uses the threads of one run)")
     a = p.parse_args()
     if a.jobs < 1:
         p.error("--jobs must be at least 1")
@@ -76,7 +80,7 @@ def main():
     a, selected = arguments()
     started = time.monotonic()
     try:
-        evodyn = Evodyn(a.evodyn, REPO)
+        evodyn = Evodyn(a.evodyn, REPO, shlex.split(a.launcher))
     except EvodynError as e:
         sys.exit(f"reproduce: {e}")
     runs_repo_dir = f"experiments/runs/{a.scale}"

@@ -6,6 +6,7 @@ packages=(
   libmujoco-dev libqhull-dev libeigen3-dev libosmesa6-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
   libpng-dev gnuplot-nox ffmpeg jq
+  openmpi-bin libopenmpi-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -10,7 +10,9 @@ case "$mode" in
   *) echo "usage: scripts/sanitize.sh address|thread" >&2; exit 2 ;;
 esac
 bash scripts/install-deps.sh
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEVODYN_SANITIZE="$mode" -DEVODYN_BUILD_BENCH=OFF
+# Without MPI: Open MPI's own allocations at MPI_Init and MPI_Finalize read as leaks, and its
+# uninstrumented progress engine as races; the release suite runs the MPI tests.
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEVODYN_SANITIZE="$mode" -DEVODYN_BUILD_BENCH=OFF -DEVODYN_MPI=OFF
 cmake --build "$build" -j"$(nproc)"
 # Suppressions (third-party noise only, each with the reason) live in .ci/<sanitizer>.supp.
 suppress() { [ -f ".ci/$1.supp" ] && echo ":suppressions=$PWD/.ci/$1.supp" || true; }

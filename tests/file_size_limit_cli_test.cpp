@@ -22,6 +22,15 @@ const std::string kDejong = std::string(EVODYN_SOURCE_DIR) + "/configs/dejong_f1
 
 class FileSizeLimit : public evodyn::testing::CliTest {
  protected:
+  void SetUp() override {
+#if defined(__SANITIZE_THREAD__)
+    // TSan's own runtime faults under a file-size limit (SIGBUS in its shadow memory while the
+    // shared libraries initialise, before main); the release and ASan builds run these tests.
+    GTEST_SKIP() << "ThreadSanitizer's runtime does not start under RLIMIT_FSIZE";
+#endif
+    CliTest::SetUp();
+  }
+
   // Mutation keeps the population from converging: the run spends its whole budget of 20 generations.
   std::vector<std::string> evolve_args(const fs::path& out, std::vector<std::string> extra = {}) {
     std::vector<std::string> args = {"evolve", "--config", kDejong, "--set", "ga.total_trials=600", "--set",

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "support/experiments.hpp"
 #include "support/genome_files.hpp"
@@ -167,6 +168,25 @@ TEST(WalkerTask, ModularEvolvesOnlyTheCouplings) {
     FAIL() << "a walker genome was accepted as a leg controller";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("task.leg_controller"), std::string::npos) << e.what();
+  }
+}
+
+// A leg controller file that is not JSON, or holds a number past a double's range (nlohmann
+// throws out_of_range there, not parse_error): one Error naming the key and the file.
+TEST(WalkerTask, AnUnreadableLegControllerIsOneErrorNamingTheKeyAndTheFile) {
+  const testing::ScratchFolder scratch;
+  for (const std::string text : {std::string("{\"parameters\": [1e999]}"), std::string("{\"parameters\": ["),
+                                 std::string("")}) {
+    const std::string path = (scratch / "leg_best.json").string();
+    std::ofstream(path) << text;
+    Config modular = short_config("walker");
+    modular.set("task.leg_controller", path);
+    try {
+      evodyn::testing::make_task(modular);
+      FAIL() << "accepted a leg controller file holding: " << text;
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("task.leg_controller: " + path + ": not valid JSON", 0), 0u) << e.what();
+    }
   }
 }
 

@@ -58,9 +58,17 @@ int report_stop(const RunSummary& s) {
   return exit_status_for(s.stopped_by);
 }
 
-// 0, or the exit status of a session a signal stopped.
+// A worker rank of an MPI job was lost: which, in which generation, and how to go on.
+int report_lost_worker(const RunSummary& s) {
+  std::fprintf(stderr, "evodyn: error: %s in generation %lld; the run stands %s\n", s.lost_worker.c_str(),
+               static_cast<long long>(s.lost_in_generation), where_it_stands(s).c_str());
+  return 1;
+}
+
+// 0, or the exit status of a session a signal stopped or a lost rank ended.
 int print_summary(const RunSummary& s) {
   if (s.stopped_by) return report_stop(s);
+  if (!s.lost_worker.empty()) return report_lost_worker(s);
   if (!s.finished) {
     std::cout << "paused " << where_it_stands(s) << "\n";
     return 0;
@@ -103,6 +111,7 @@ Command evolve_command() {
     if (!o->quiet) options.progress = progress_line();
     options.warn = [](const std::string& message) { std::fprintf(stderr, "\nevodyn: warning: %s\n", message.c_str()); };
     options.build = build_identity();
+    options.evaluators = job().evaluators;
     const auto finish_line = [o] { if (!o->quiet && ::isatty(STDERR_FILENO)) std::fputc('\n', stderr); };
 
     if (!o->resume.empty()) {

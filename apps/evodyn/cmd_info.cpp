@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "evodyn/cluster/cluster.hpp"
 #include "evodyn/experiment/experiment.hpp"
 
 namespace evodyn::cli {
@@ -16,6 +17,7 @@ nlohmann::json describe(const Config& config) {
   j["parameters"] = encoding.param_count();
   j["bits"] = encoding.bit_count();
   j["fingerprint"] = model->fingerprint();
+  j["evaluation"] = {{"mpi_built", cluster_supported()}, {"ranks", job().ranks}};
   const nlohmann::json all = config.to_json();
   // "task" holds the task's name; the task's own keys go under "task_settings".
   for (const auto& [key, value] : all.items()) {
@@ -82,6 +84,11 @@ Command info_command() {
     std::cout << "task        " << j["task"].get<std::string>() << "\nparameters  " << j["parameters"]
               << "\nbits        " << j["bits"] << "\n";
     if (const std::string f = j["fingerprint"]; !f.empty()) std::cout << "fingerprint " << f << "\n";
+    std::cout << "evaluation  "
+              << (job().ranks > 1 ? std::to_string(job().ranks) + " MPI ranks"
+                  : cluster_supported() ? std::string("one process (under mpirun -n K: K ranks)")
+                                        : std::string("one process (this build has no MPI)"))
+              << "\n";
     for (const auto& [group, section] : {std::pair{"ga", "ga"}, {"encoding", "encoding"}, {"task_settings", "task"}, {"run", "run"}})
       if (j.contains(group))
         for (const auto& [key, value] : j[group].items())

@@ -32,7 +32,7 @@ Command score_command() {
     const GenomeRecord genome = o->genome.read();
     Config config = o->as_evolved ? genome.config : genome.config.for_scoring();
     o->genome.apply_overrides(config);
-    const auto evaluator = make_evaluator(load_task_model(config, tasks()), o->threads);
+    const auto evaluator = make_evaluator(job().evaluators, config, load_task_model(config, tasks()), o->threads);
     const Rescore r = rescore(*evaluator, genome.parameters, o->seed, o->draws);
     if (o->json) {
       nlohmann::json j = {{"genome", o->genome.path}, {"task", config.task_name()}, {"as_evolved", o->as_evolved},

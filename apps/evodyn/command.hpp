@@ -9,6 +9,7 @@
 
 #include "evodyn/base/error.hpp"
 #include "evodyn/config/config.hpp"
+#include "evodyn/eval/evaluator.hpp"
 #include "evodyn/io/genome_file.hpp"
 #include "evodyn/tasks/task_list.hpp"
 
@@ -38,6 +39,14 @@ Command analyze_scripted_command();
 std::string version_text();
 // The same as {"evodyn", "commit", "mujoco"}: what result.json records as "build".
 nlohmann::json build_identity();
+
+// The processes evaluating for this command: this one alone, or the ranks of an MPI job
+// (set by main before a command runs).
+struct Job {
+  int ranks = 1;
+  EvaluatorFactory evaluators;  // empty: threads of this process
+};
+Job& job();
 
 // The tasks the CLI offers.
 inline TaskCatalog tasks() { return shipped_task_kinds(); }

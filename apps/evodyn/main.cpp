@@ -4,10 +4,12 @@
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <optional>
 
 #include "command.hpp"
 #include "evodyn/base/error.hpp"
 #include "evodyn/base/stop_request.hpp"
+#include "evodyn/cluster/cluster.hpp"
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/experiment/experiment.hpp"
 
@@ -51,6 +53,11 @@ int with_stdout_written(int status) {
 }
 
 }  // namespace
+
+Job& job() {
+  static Job the_job;
+  return the_job;
+}
 
 void ExperimentOptions::add_to(CLI::App& app, bool config_required) {
   auto* option = app.add_option("--config", config_path, "Experiment config (TOML), e.g. configs/chemotaxis.toml");
@@ -168,7 +175,28 @@ int run_command_line(int argc, char** argv) {
 }  // namespace
 }  // namespace evodyn::cli
 
+namespace evodyn::cli {
+namespace {
+
+// Under mpirun every rank runs this program: rank 0 the command, the others evaluate for it.
+int run_in_mpi_job(int argc, char** argv) {
+  std::optional<Cluster> cluster;
+  try {
+    cluster.emplace(argc, argv, tasks());
+  } catch (const Error& e) {
+    report("error", e.what());
+    return 1;
+  }
+  if (cluster->rank() > 0) return cluster->serve();
+  job() = {cluster->size(), cluster->evaluators()};
+  return with_stdout_written(run_command_line(argc, argv));
+}
+
+}  // namespace
+}  // namespace evodyn::cli
+
 int main(int argc, char** argv) {
   evodyn::report_writes_past_file_size_limit();
+  if (evodyn::started_by_mpi_launcher()) return evodyn::cli::run_in_mpi_job(argc, argv);
   return evodyn::cli::with_stdout_written(evodyn::cli::run_command_line(argc, argv));
 }

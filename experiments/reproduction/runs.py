@@ -13,16 +13,22 @@ class EvodynError(RuntimeError):
 
 
 class Evodyn:
-    """The evodyn CLI, run from the repository root so that repo paths in configs resolve."""
+    """The evodyn CLI, run from the repository root so that repo paths in configs resolve.
+    `launcher` (e.g. ["mpirun", "-n", "8", "--hostfile", "hosts"]) starts the commands that
+    evaluate across MPI ranks (evolve, score): each run is one MPI job."""
 
-    def __init__(self, binary, repo):
+    DISTRIBUTED = ("evolve", "score")
+
+    def __init__(self, binary, repo, launcher=()):
         self.binary = str(Path(binary).resolve())
         self.repo = Path(repo)
+        self.launcher = list(launcher)
         if not os.access(self.binary, os.X_OK):
             raise EvodynError(f"--evodyn {binary}: not an executable (build it with cmake --build)")
 
     def __call__(self, *args, log=None):
-        command = [self.binary, *map(str, args)]
+        launcher = self.launcher if args and args[0] in self.DISTRIBUTED else []
+        command = [*launcher, self.binary, *map(str, args)]
         done = subprocess.run(command, cwd=self.repo, capture_output=True, text=True)
         if log is not None:
             Path(log).write_text(done.stdout + done.stderr)

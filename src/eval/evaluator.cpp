@@ -139,4 +139,9 @@ std::unique_ptr<Evaluator> make_evaluator(TaskModelPtr model, int threads) {
   return std::make_unique<ThreadedEvaluator>(std::move(model), threads);
 }
 
+std::unique_ptr<Evaluator> make_evaluator(const EvaluatorFactory& factory, const Config& config, TaskModelPtr model,
+                                          int threads) {
+  return factory ? factory(config, std::move(model), threads) : make_evaluator(std::move(model), threads);
+}
+
 }  // namespace evodyn

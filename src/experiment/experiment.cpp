@@ -68,6 +68,15 @@ TaskModelPtr load_task_model(const Config& config, TaskCatalog catalog) {
   return find_task_kind(catalog, config.task_name()).load(config);
 }
 
+std::string files_read_text(const Config& config) {
+  std::string names;
+  for (const char* key : {"task.model", "task.leg_controller"}) {
+    if (!config.schema().find(key) || config.get_string(key).empty()) continue;
+    names += (names.empty() ? "" : ", ") + std::string(key) + " = " + config.get_string(key);
+  }
+  return names.empty() ? "the task's files" : names;
+}
+
 GenomeRecord genome_from_json(const nlohmann::json& j, const std::string& source, TaskCatalog catalog) {
   GenomeRecord genome = parse_genome(j, source, experiment_schemas(catalog));
   check_against_architecture(genome, source, catalog);

@@ -33,13 +33,13 @@ class EvolutionRun {
         ga_(ga_settings(config_), make_encoding(config_, model_->parameters()),
             mix64(static_cast<std::uint64_t>(config_.get_int("run.seed")) ^ kGaSalt)),
         threads_(options.threads.value_or(static_cast<int>(config_.get_int("run.threads")))),
-        evaluator_(make_evaluator(model_, threads_)),
+        evaluator_(make_evaluator(options.evaluators, config_, model_, threads_)),
         session_start_(Clock::now()) {}
 
   void restore(const Checkpoint& checkpoint, const fs::path& source) {
     // Continuing on an edited body would splice two experiments into one run's history.
     if (!checkpoint.fingerprint.empty() && checkpoint.fingerprint != fingerprint_)
-      throw Error(source.string() + ": the files this run reads (" + inputs_named() +
+      throw Error(source.string() + ": the files this run reads (" + files_read_text(config_) +
                   ") changed since it started (fingerprint " + checkpoint.fingerprint + ", now " + fingerprint_ +
                   "); restore them, or start a new run");
     try {
@@ -69,6 +69,11 @@ class EvolutionRun {
       // Whatever the session did after its last checkpoint is dropped: a resume redoes it identically.
       RunSummary s = summary(false);
       s.stopped_by = stop.signal();
+      return s;
+    } catch (const WorkerLost& lost) {
+      RunSummary s = summary(false);
+      s.lost_worker = lost.what();
+      s.lost_in_generation = ga_.generation();
       return s;
     }
   }
@@ -143,7 +148,9 @@ class EvolutionRun {
     // Candidates are chosen and re-scored as `evodyn score` judges a genome: with the
     // evolution-only keys (such as trial-length jitter) at their scoring values.
     // The scoring model shares the compiled body with the evolution's (sim's shared models).
-    const auto scoring = make_evaluator(load_task_model(config_.for_scoring(), catalog_), threads_);
+    const Config scoring_config = config_.for_scoring();
+    const auto scoring =
+        make_evaluator(options_.evaluators, scoring_config, load_task_model(scoring_config, catalog_), threads_);
     std::vector<double> candidate_means;
     const std::size_t chosen = choose_final(*scoring, candidate_means);
     GenomeRecord best = ga_.saved_structures().empty()
@@ -214,16 +221,6 @@ class EvolutionRun {
     c.fingerprint = fingerprint_;
     write_checkpoint(dir_ / "checkpoint.json", c);
     checkpointed_generations_ = history_.size();
-  }
-
-  // The files the config names, for the message of a changed fingerprint.
-  std::string inputs_named() const {
-    std::string names;
-    for (const char* key : {"task.model", "task.leg_controller"}) {
-      if (!config_.schema().find(key) || config_.get_string(key).empty()) continue;
-      names += (names.empty() ? "" : ", ") + std::string(key) + " = " + config_.get_string(key);
-    }
-    return names.empty() ? "the task's files" : names;
   }
 
   double session_seconds() const { return std::chrono::duration<double>(Clock::now() - session_start_).count(); }

@@ -26,10 +26,10 @@ struct CliOutcome {
   std::string out, err;
 };
 
-// The binary's argv: storage for the strings and the pointers execve takes.
+// A program's argv: storage for the strings and the pointers execve takes.
 struct CliArgv {
-  explicit CliArgv(const std::vector<std::string>& args) : storage(args) {
-    storage.insert(storage.begin(), EVODYN_BINARY);
+  explicit CliArgv(const std::vector<std::string>& args, const std::string& program = EVODYN_BINARY) : storage(args) {
+    storage.insert(storage.begin(), program);
     for (auto& a : storage) pointers.push_back(a.data());
     pointers.push_back(nullptr);
   }
@@ -40,8 +40,8 @@ struct CliArgv {
 // Starts the binary with `args`, stdout and stderr going to the given files; returns at once.
 // SIGINT and SIGTERM start at their default action, whatever the test runner ignores (a
 // background job ignores SIGINT), so the tests that send them see what a user's shell sees.
-inline pid_t spawn_cli(const std::vector<std::string>& args, const std::filesystem::path& out,
-                       const std::filesystem::path& err) {
+inline pid_t spawn_program(const std::string& program, const std::vector<std::string>& args,
+                           const std::filesystem::path& out, const std::filesystem::path& err) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
@@ -55,12 +55,18 @@ inline pid_t spawn_cli(const std::vector<std::string>& args, const std::filesyst
   sigaddset(&defaults, SIGTERM);
   posix_spawnattr_setsigdefault(&attributes, &defaults);
   posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
-  CliArgv argv(args);
+  CliArgv argv(args, program);
   pid_t pid = -1;
-  EXPECT_EQ(posix_spawn(&pid, EVODYN_BINARY, &actions, &attributes, argv.pointers.data(), environ), 0);
+  EXPECT_EQ(posix_spawn(&pid, program.c_str(), &actions, &attributes, argv.pointers.data(), environ), 0);
   posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   return pid;
+}
+
+// The evodyn binary, as spawn_program.
+inline pid_t spawn_cli(const std::vector<std::string>& args, const std::filesystem::path& out,
+                       const std::filesystem::path& err) {
+  return spawn_program(EVODYN_BINARY, args, out, err);
 }
 
 inline CliOutcome wait_for_cli(pid_t pid, const std::filesystem::path& scratch) {

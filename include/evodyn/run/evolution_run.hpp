@@ -12,6 +12,7 @@
 #include <string>
 
 #include "evodyn/config/config.hpp"
+#include "evodyn/eval/evaluator.hpp"
 #include "evodyn/eval/task.hpp"
 #include "evodyn/ga/genetic_algorithm.hpp"
 
@@ -33,6 +34,9 @@ struct RunOptions {
   // Recorded in result.json as "build" when not null: which program made the results (the CLI
   // gives its version, commit and MuJoCo release; the run layer knows no MuJoCo).
   nlohmann::json build;
+  // Who evaluates (threads in this process, or ranks of an MPI job: cluster/cluster.hpp). No
+  // result depends on it.
+  EvaluatorFactory evaluators;
 };
 
 struct RunSummary {
@@ -40,6 +44,8 @@ struct RunSummary {
   bool finished = false;          // false: paused or stopped, resume to continue
   bool was_already_finished = false;
   int stopped_by = 0;             // the signal whose stop request ended the session (SIGINT, SIGTERM), or 0
+  std::string lost_worker;        // not empty: the worker process whose loss stopped the session
+  std::int64_t lost_in_generation = 0;
   std::string stop_reason;
   std::int64_t generations = 0;   // unfinished runs: the generations the checkpoint holds, where a resume goes on
   std::int64_t trials = 0;

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "evodyn/base/read_file.hpp"
+#include "evodyn/config/json_text.hpp"
 
 namespace evodyn {
 namespace {
@@ -35,14 +36,13 @@ std::vector<double> read_leg_controller(const std::string& path) {
   const std::string key = "task.leg_controller: ";
   const std::string not_a_leg = key + path + ": must be a genome of the 'leg' task (" +
                                 std::to_string(leg_controller_parameters().size()) + " parameters)";
-  nlohmann::json genome;
+  std::string text;
   try {
-    genome = nlohmann::json::parse(read_file(path));
+    text = read_file(path);
   } catch (const Error& e) {
     throw Error(key + e.what());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error(key + path + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
   }
+  const nlohmann::json genome = parse_json_text(text, key + path + ": ");
   try {
     const auto parameters = genome.at("parameters").get<std::vector<double>>();
     if (genome.at("config").at("task.name").get<std::string>() != "leg" ||
