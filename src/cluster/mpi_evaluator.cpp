@@ -1,6 +1,9 @@
 // Rank 0's evaluator: a batch is cut into chunks, each worker keeps two in hand (one to work on,
 // one already sent), rank 0 works through chunks itself between looking at its mailbox, and a
-// worker that finishes one gets the next. The errors land in their genomes' slots.
+// worker that finishes one gets the next. Chunks shrink as the batch runs out (guided
+// self-scheduling): the first ones carry enough work to be worth a message, the last ones a
+// genome per thread, so no rank waits long for the slowest at the end of a generation. The
+// errors land in their genomes' slots.
 #include <algorithm>
 #include <csignal>
 
@@ -16,9 +19,8 @@ using cluster::MessageKind;
 using cluster::MessageWriter;
 using Clock = std::chrono::steady_clock;
 
-// Chunks per thread of the job in one batch: enough that a fast rank takes more, few enough
-// that a message carries a worthwhile amount of work.
-constexpr std::size_t kChunksPerThread = 4;
+// A chunk holds this share of the genomes still unassigned, per thread of the job.
+constexpr std::size_t kShareDivisor = 2;
 constexpr int kChunksInHand = 2;
 
 class MpiEvaluator final : public Evaluator {
@@ -52,7 +54,6 @@ class MpiEvaluator final : public Evaluator {
     params_ = params;
     seeds_ = seeds;
     next_ = 0;
-    unit_ = std::max<std::size_t>(1, n / (kChunksPerThread * static_cast<std::size_t>(workers())));
     result_ = BatchResult{};
     result_.errors.assign(n, 0.0);
     std::size_t done = 0;
@@ -128,7 +129,7 @@ class MpiEvaluator final : public Evaluator {
   void send_chunk(std::size_t w) {
     if (next_ >= params_.size() || !state_.workers[w].answering) return;
     const std::size_t first = next_;
-    const std::size_t count = take(unit_ * static_cast<std::size_t>(std::max(1, threads_[w])));
+    const std::size_t count = take(threads_[w]);
     const std::size_t param_count = params_[first].size();
     std::vector<double> flat;
     flat.reserve(count * param_count);
@@ -143,8 +144,12 @@ class MpiEvaluator final : public Evaluator {
     outbox_.post(state_.workers[w].rank, cluster::kCommandTag, chunk.take());
   }
 
-  std::size_t take(std::size_t count) {
-    count = std::min(count, params_.size() - next_);
+  // The next chunk for a rank of `threads`: at least a genome per thread.
+  std::size_t take(int threads) {
+    const std::size_t remaining = params_.size() - next_;
+    const auto per_thread = static_cast<std::size_t>(std::max(1, threads));
+    const std::size_t share = remaining / (kShareDivisor * static_cast<std::size_t>(workers()));
+    const std::size_t count = std::min(remaining, std::max<std::size_t>(1, share) * per_thread);
     next_ += count;
     return count;
   }
@@ -167,7 +172,7 @@ class MpiEvaluator final : public Evaluator {
 
   std::size_t evaluate_locally() {
     const std::size_t first = next_;
-    const std::size_t count = take(unit_ * static_cast<std::size_t>(local_->workers()));
+    const std::size_t count = take(local_->workers());
     const BatchResult part = local_->evaluate(params_.subspan(first, count), seeds_.subspan(first, count));
     std::copy(part.errors.begin(), part.errors.end(), result_.errors.begin() + static_cast<std::ptrdiff_t>(first));
     result_.diverged += part.diverged;
@@ -225,7 +230,7 @@ class MpiEvaluator final : public Evaluator {
   std::uint64_t batch_ = 0;
   std::span<const std::vector<double>> params_;
   std::span<const std::uint64_t> seeds_;
-  std::size_t next_ = 0, unit_ = 1;
+  std::size_t next_ = 0;
   BatchResult result_;
 };
 
