@@ -84,6 +84,8 @@ class MpiRuns : public evodyn::testing::CliTest {
     evodyn::testing::expect_same_results(root_ / "whole", dir);
   }
 
+  CliOutcome run_on_two_hosts(const std::vector<std::string>& evodyn_args);
+
   // The final choice and its re-score, which result.json reports beside the timings.
   static nlohmann::json final_choice(const fs::path& dir) {
     return nlohmann::json::parse(evodyn::read_file(dir / "result.json"))["best"];
@@ -178,8 +180,22 @@ TEST_F(MpiRuns, CtrlCOnMpirunStopsEveryRankAtACheckpointThatResumes) {
   expect_resume_in_one_process_matches_whole(dir);
 }
 
+// Two "hosts" on one machine: rank 0 runs in folder a, rank 1 in folder b, and the config names
+// a body file relative to each rank's folder.
+CliOutcome MpiRuns::run_on_two_hosts(const std::vector<std::string>& evodyn_args) {
+  std::vector<std::string> mpmd = {"--oversubscribe", "--mca", "btl", "self,vader", "-n", "1", "-wdir",
+                                   (root_ / "a").string(), EVODYN_BINARY};
+  mpmd.insert(mpmd.end(), evodyn_args.begin(), evodyn_args.end());
+  mpmd.insert(mpmd.end(), {":", "-n", "1", "-wdir", (root_ / "b").string(), EVODYN_BINARY});
+#ifdef EVODYN_MPIRUN
+  return evodyn::testing::wait_for_cli(
+      evodyn::testing::spawn_program(EVODYN_MPIRUN, mpmd, root_ / "stdout", root_ / "stderr"), root_);
+#else
+  return {};
+#endif
+}
+
 TEST_F(MpiRuns, ARankWhoseBodyDiffersIsRefusedNamingItsHostAndTheFile) {
-  // Two "hosts": each rank runs in its own folder, whose agent.xml the config names.
   const std::string body = evodyn::read_file(std::string(EVODYN_SOURCE_DIR) + "/mjcf/chemotaxis.xml");
   for (const char* host : {"a", "b"}) fs::create_directories(root_ / host);
   std::ofstream(root_ / "a" / "agent.xml") << body;
@@ -189,20 +205,29 @@ TEST_F(MpiRuns, ARankWhoseBodyDiffersIsRefusedNamingItsHostAndTheFile) {
   ASSERT_NE(edited.find(patch), std::string::npos);
   edited.replace(edited.find(patch), patch.size(), R"(<numeric name="patch_radius" data="12"/>)");
   std::ofstream(root_ / "b" / "agent.xml") << edited;
-  const auto args = chemotaxis_args(root_ / "run", 2);
-  std::vector<std::string> mpmd = {"--oversubscribe", "--mca", "btl", "self,vader", "-n", "1", "-wdir",
-                                   (root_ / "a").string(), EVODYN_BINARY};
-  mpmd.insert(mpmd.end(), args.begin(), args.end());
-  mpmd.insert(mpmd.end(), {"--set", "task.model=agent.xml", ":", "-n", "1", "-wdir", (root_ / "b").string(),
-                           EVODYN_BINARY});
-#ifdef EVODYN_MPIRUN
-  const CliOutcome o = evodyn::testing::wait_for_cli(
-      evodyn::testing::spawn_program(EVODYN_MPIRUN, mpmd, root_ / "stdout", root_ / "stderr"), root_);
+
+  auto args = chemotaxis_args(root_ / "run", 2);
+  args.insert(args.end(), {"--set", "task.model=agent.xml"});
+  const CliOutcome o = run_on_two_hosts(args);
   EXPECT_NE(o.status, 0);
   EXPECT_NE(o.err.find("evodyn: error: rank 1 (pid "), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("task.model = agent.xml is not the file rank 0 read on host"), std::string::npos) << o.err;
   EXPECT_FALSE(fs::exists(root_ / "run" / "log.csv"));
-#endif
+}
+
+TEST_F(MpiRuns, ARankMissingTheBodyFileIsOneErrorNamingItsHost) {
+  for (const char* host : {"a", "b"}) fs::create_directories(root_ / host);
+  std::ofstream(root_ / "a" / "agent.xml") << evodyn::read_file(std::string(EVODYN_SOURCE_DIR) + "/mjcf/chemotaxis.xml");
+  auto args = chemotaxis_args(root_ / "run", 2);
+  args.insert(args.end(), {"--set", "task.model=agent.xml"});
+  const CliOutcome o = run_on_two_hosts(args);
+  EXPECT_NE(o.status, 0);
+  const auto at = o.err.find("evodyn: error: rank 1 (pid ");
+  ASSERT_NE(at, std::string::npos) << o.err;
+  const std::string line = o.err.substr(at, o.err.find('\n', at) - at);
+  EXPECT_NE(line.find(" on host "), std::string::npos) << line;
+  EXPECT_NE(line.find("agent.xml"), std::string::npos) << line;
+  EXPECT_FALSE(fs::exists(root_ / "run" / "log.csv"));
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ enum class MessageKind : std::uint8_t {
   // worker -> rank 0
   Loaded,     // model id, threads, pid, host, fingerprint
   Results,    // batch, first index, errors, diverged flags
-  Failed,     // the error's message
+  Failed,     // pid, host, the error's message
   Stopping,   // the worker was asked to stop (SIGINT, SIGTERM) and leaves the job
   Bye,        // answer to Quit
 };

@@ -107,8 +107,7 @@ class MpiEvaluator final : public Evaluator {
         auto& m = received->message;
         auto& w = state_.worker(received->source);
         if (m.kind() == MessageKind::Stopping) stopped_on_its_own(received->source);
-        if (m.kind() == MessageKind::Failed)
-          throw Error(state_.describe(received->source) + ": " + m.get_string());
+        if (m.kind() == MessageKind::Failed) failed(*received);
         if (m.kind() != MessageKind::Loaded || m.get<std::uint32_t>() != id_) continue;
         threads_[static_cast<std::size_t>(received->source - 1)] = m.get<std::int32_t>();
         w.pid = static_cast<long>(m.get<std::int64_t>());
@@ -158,7 +157,7 @@ class MpiEvaluator final : public Evaluator {
   std::size_t take_results(cluster::Received& received) {
     auto& m = received.message;
     if (m.kind() == MessageKind::Stopping) stopped_on_its_own(received.source);
-    if (m.kind() == MessageKind::Failed) throw Error(state_.describe(received.source) + ": " + m.get_string());
+    if (m.kind() == MessageKind::Failed) failed(received);
     if (m.kind() != MessageKind::Results || m.get<std::uint64_t>() != batch_) return 0;
     const auto first = m.get<std::uint64_t>();
     const auto errors = m.get_array<double>();
@@ -177,6 +176,14 @@ class MpiEvaluator final : public Evaluator {
     std::copy(part.errors.begin(), part.errors.end(), result_.errors.begin() + static_cast<std::ptrdiff_t>(first));
     result_.diverged += part.diverged;
     return count;
+  }
+
+  // A worker's error ends the batch, as it would in one process; it names the rank and its host.
+  [[noreturn]] void failed(cluster::Received& received) {
+    auto& w = state_.worker(received.source);
+    w.pid = static_cast<long>(received.message.get<std::int64_t>());
+    w.host = received.message.get_string();
+    throw Error(state_.describe(received.source) + ": " + received.message.get_string());
   }
 
   // A worker stopped on a signal of its own: mpirun stops every rank (rank 0's own signal is on

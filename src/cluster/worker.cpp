@@ -44,6 +44,8 @@ class Worker {
       } catch (const std::exception& e) {
         // Rank 0 reports it as this rank's error, and the job ends.
         MessageWriter failed(MessageKind::Failed);
+        failed.put<std::int64_t>(::getpid());
+        failed.put_string(state_.host);
         failed.put_string(e.what());
         cluster::send_message(0, cluster::kReplyTag, failed.take());
       }
