@@ -57,7 +57,8 @@ evodyn_layer(replay     DEPENDS analysis tasks io)
 evodyn_layer(render     DEPENDS sim eval io PRIVATE_LIBS PkgConfig::OSMESA PNG::PNG)
 if(EVODYN_WITH_MPI)
   evodyn_layer(cluster  DEPENDS experiment eval PRIVATE_LIBS MPI::MPI_CXX
-                        SOURCES cluster.cpp launcher.cpp mpi_evaluator.cpp transport.cpp worker.cpp)
+                        SOURCES batch.cpp cluster.cpp indexed_jobs.cpp launcher.cpp mpi_evaluator.cpp transport.cpp
+                                worker.cpp)
 else()
   evodyn_layer(cluster  DEPENDS experiment eval SOURCES launcher.cpp without_mpi.cpp)
 endif()

@@ -232,6 +232,29 @@ TEST(GaitAnalysis, JsonCarriesTheAgreedKeys) {
   EXPECT_EQ(j["tripod"], true);
 }
 
+// The walks of an MPI job come back to rank 0 as JSON: reading it back must give the summary
+// that was written, to the bit, or a tally over ranks would differ from one process's.
+TEST(GaitAnalysis, JsonReadsBackToTheSameSummary) {
+  SyntheticGait gait{kTripod};
+  GaitTrace t = gait.trace();
+  for (std::size_t i = 100; i < 150; ++i) t.stable[i] = 0;
+  for (const GaitSummary& s : {analyze_gait(t), analyze_gait(SyntheticGait{{{"L1", 0.0}, {"R1", 0.3}}}.trace())}) {
+    const nlohmann::json j = gait_to_json(s);
+    const GaitSummary back = gait_from_json(nlohmann::json::parse(j.dump()), "test");
+    EXPECT_EQ(gait_to_json(back), j);
+    EXPECT_EQ(back.speed, s.speed);
+    EXPECT_EQ(back.falls, s.falls);
+    EXPECT_EQ(back.tripod_deviation, s.tripod_deviation);
+    EXPECT_EQ(back.legs.size(), s.legs.size());
+  }
+  try {
+    gait_from_json(nlohmann::json{{"speed", 1.0}}, "walk 3");
+    FAIL() << "a partial summary was read";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("walk 3: not a gait summary", 0), 0u) << e.what();
+  }
+}
+
 TEST(GaitAnalysis, InconsistentTracesAndOptionsAreErrors) {
   SyntheticGait gait{kTripod};
   GaitTrace t = gait.trace();

@@ -13,6 +13,8 @@
 
 #include "evodyn/base/read_file.hpp"
 #include "support/cli_runner.hpp"
+#include "support/experiments.hpp"
+#include "support/genome_files.hpp"
 #include "support/run_folders.hpp"
 
 namespace {
@@ -126,6 +128,20 @@ TEST_F(MpiRuns, ScoreOnThreeRanksIsTheOneProcessScore) {
   ASSERT_EQ(three.status, 0) << three.err;
   EXPECT_EQ(nlohmann::json::parse(one.out)["mean"], nlohmann::json::parse(three.out)["mean"]);
   EXPECT_EQ(nlohmann::json::parse(one.out)["std"], nlohmann::json::parse(three.out)["std"]);
+}
+
+TEST_F(MpiRuns, GaitWalksOnThreeRanksAreTheOneProcessTally) {
+  evodyn::Config config = evodyn::testing::defaults("walker");
+  config.set("task.duration", 40.0);
+  const auto genome =
+      evodyn::testing::write_genome_file(root_ / "walker.json", evodyn::testing::random_genome(config, 12));
+  const std::vector<std::string> gait = {"analyze", "gait", "--genome", genome.string(), "--walks", "7", "--json"};
+  const CliOutcome one = run(gait);
+  ASSERT_EQ(one.status, 0) << one.err;
+  const CliOutcome three = mpirun(3, gait);
+  ASSERT_EQ(three.status, 0) << three.err;
+  EXPECT_EQ(nlohmann::json::parse(one.out)["walks"]["count"], 7);
+  EXPECT_EQ(one.out, three.out);
 }
 
 // The pid of the rank mpirun started as `rank`, read off each child's environment.

@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "evodyn/analysis/gait.hpp"
 #include "evodyn/analysis/gait_tally.hpp"
+#include "evodyn/config/json_text.hpp"
 #include "evodyn/tasks/walker/trace.hpp"
 
 namespace evodyn::cli {
@@ -55,7 +56,70 @@ void print_tally(const GaitTally& t) {
   std::cout << "\n";
 }
 
+// What one walk of `analyze gait` needs, the same on every rank of an MPI job: the genome file
+// and its overrides, and how to walk and judge it.
+struct WalkRequest {
+  GenomeOptions genome;
+  std::uint64_t seed = 1;
+  bool lesion = false;
+  double duration = 0.0;  // 0: the genome's task.duration
+  std::optional<double> transient;
+  double tolerance = 0.1;
+
+  nlohmann::json to_json() const {
+    return {{"genome", genome.path}, {"model", genome.model}, {"set", genome.assignments}, {"seed", seed},
+            {"lesion", lesion}, {"duration", duration}, {"transient", transient ? nlohmann::json(*transient) : nullptr},
+            {"tolerance", tolerance}};
+  }
+  static WalkRequest from_json(const nlohmann::json& j) {
+    WalkRequest r;
+    r.genome.path = j.at("genome").get<std::string>();
+    r.genome.model = j.at("model").get<std::string>();
+    r.genome.assignments = j.at("set").get<std::vector<std::string>>();
+    r.seed = j.at("seed").get<std::uint64_t>();
+    r.lesion = j.at("lesion").get<bool>();
+    r.duration = j.at("duration").get<double>();
+    if (!j.at("transient").is_null()) r.transient = j.at("transient").get<double>();
+    r.tolerance = j.at("tolerance").get<double>();
+    return r;
+  }
+};
+
+// The genome, its body and the walk's settings, loaded once per process.
+struct LoadedWalks {
+  explicit LoadedWalks(const WalkRequest& r) : request(r), genome(r.genome.read()) {
+    const std::string& task = genome.config.task_name();
+    if (task != "walker" && task != "leg")
+      throw Error(r.genome.path + ": a '" + task + "' genome; gait analysis needs a walker or leg genome");
+    r.genome.apply_overrides(genome.config);
+    model = load_walker_model(genome.config);
+    duration = r.duration > 0.0 ? r.duration : genome.config.get_double("task.duration");
+    options = {.transient = r.transient.value_or(0.25 * duration), .tripod_tolerance = r.tolerance};
+  }
+  // Walk k draws from the stream of `evodyn replay --seed S`'s walk k, so both show the same walks.
+  WalkTrace walk(std::uint64_t k) const {
+    Rng rng(stream_seed(request.seed, 0, k));
+    return trace_walk(*model, genome.parameters, rng, request.lesion, duration);
+  }
+
+  WalkRequest request;
+  GenomeRecord genome;
+  std::shared_ptr<const WalkerModel> model;
+  double duration = 0.0;
+  GaitOptions options;
+};
+
 }  // namespace
+
+std::string gait_walk_job(const std::string& request, std::uint64_t index) {
+  // A worker rank walks chunk after chunk of one request: the genome and body are read once.
+  static std::optional<std::pair<std::string, LoadedWalks>> loaded;
+  if (!loaded || loaded->first != request)
+    loaded.emplace(request, LoadedWalks(WalkRequest::from_json(parse_json_text(request, "a gait request: "))));
+  const LoadedWalks& walks = loaded->second;
+  // Index k is walk k + 1: rank 0 walks the first itself, for its trace.
+  return gait_to_json(analyze_gait(walks.walk(index + 1).gait, walks.options)).dump();
+}
 
 Command analyze_gait_command() {
   return {"analyze gait", "Walk a walker genome and report speed, stepping, phases and the tripod verdict", [](CLI::App& app) {
@@ -81,25 +145,20 @@ Command analyze_gait_command() {
   app.add_option("--diagram", o->diagram, "Also draw the gait diagram (Fig. 13) into this PNG");
   app.add_flag("--json", o->json, "Print as JSON");
   return CommandRun([o] {
-    GenomeRecord genome = o->genome.read();
-    const std::string& task = genome.config.task_name();
-    if (task != "walker" && task != "leg")
-      throw Error(o->genome.path + ": a '" + task + "' genome; gait analysis needs a walker or leg genome");
-    o->genome.apply_overrides(genome.config);
-    const auto model = load_walker_model(genome.config);
-    const double duration = o->duration > 0.0 ? o->duration : genome.config.get_double("task.duration");
-
-    // Walk k draws from the stream of `evodyn replay --seed S`'s walk k, so both show the same walks.
-    const GaitOptions options{.transient = o->transient.value_or(0.25 * duration), .tripod_tolerance = o->tolerance};
-    std::vector<GaitSummary> summaries;
-    std::optional<WalkTrace> first;
-    for (int k = 0; k < o->walks; ++k) {
-      Rng rng(stream_seed(o->seed, 0, static_cast<std::uint64_t>(k)));
-      WalkTrace walk = trace_walk(*model, genome.parameters, rng, o->lesion, duration);
-      summaries.push_back(analyze_gait(walk.gait, options));
-      if (k == 0) first = std::move(walk);
+    const WalkRequest request{o->genome, o->seed, o->lesion, o->duration, o->transient, o->tolerance};
+    const LoadedWalks walks(request);
+    const GenomeRecord& genome = walks.genome;
+    const double duration = walks.duration;
+    const GaitOptions& options = walks.options;
+    const WalkTrace walk = walks.walk(0);
+    // The other walks spread over the ranks of an MPI job, if there is one; all N are tallied.
+    std::vector<GaitSummary> summaries = {analyze_gait(walk.gait, options)};
+    if (o->walks > 1) {
+      const auto others = static_cast<std::uint64_t>(o->walks - 1);
+      const std::vector<std::string> texts = run_job("gait walk", request.to_json().dump(), others);
+      for (std::size_t k = 0; k < texts.size(); ++k)
+        summaries.push_back(gait_from_json(nlohmann::json::parse(texts[k]), "walk " + std::to_string(k + 1)));
     }
-    const WalkTrace& walk = *first;
     const GaitSummary& summary = summaries.front();
     if (!o->diagram.empty())
       save_gait_diagram(walk.gait, o->diagram, std::string(walk.sensors ? "with" : "without") + " sensors");

@@ -3,12 +3,14 @@
 // runs it; main.cpp lists every subcommand explicitly.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "evodyn/base/error.hpp"
 #include "evodyn/config/config.hpp"
+#include "evodyn/cluster/cluster.hpp"
 #include "evodyn/eval/evaluator.hpp"
 #include "evodyn/io/genome_file.hpp"
 #include "evodyn/tasks/task_list.hpp"
@@ -45,8 +47,16 @@ nlohmann::json build_identity();
 struct Job {
   int ranks = 1;
   EvaluatorFactory evaluators;  // empty: threads of this process
+  Cluster* cluster = nullptr;   // the MPI job, if there is one
 };
 Job& job();
+
+// The jobs every rank offers (cluster/cluster.hpp's IndexedJob), by name.
+const std::map<std::string, IndexedJob>& offered_jobs();
+// job(request, k) for k = 0 .. count - 1: over the MPI job's ranks, or here.
+std::vector<std::string> run_job(const std::string& name, const std::string& request, std::uint64_t count);
+// "gait walk": walk k + 1 of an `analyze gait` request, as gait JSON (cmd_analyze_gait.cpp).
+std::string gait_walk_job(const std::string& request, std::uint64_t index);
 
 // The tasks the CLI offers.
 inline TaskCatalog tasks() { return shipped_task_kinds(); }

@@ -59,6 +59,21 @@ Job& job() {
   return the_job;
 }
 
+const std::map<std::string, IndexedJob>& offered_jobs() {
+  static const std::map<std::string, IndexedJob> jobs = {{"gait walk", gait_walk_job}};
+  return jobs;
+}
+
+std::vector<std::string> run_job(const std::string& name, const std::string& request, std::uint64_t count) {
+  if (job().cluster) return job().cluster->map(name, request, count);
+  std::vector<std::string> results;
+  for (std::uint64_t k = 0; k < count; ++k) {
+    throw_if_stop_requested();
+    results.push_back(offered_jobs().at(name)(request, k));
+  }
+  return results;
+}
+
 void ExperimentOptions::add_to(CLI::App& app, bool config_required) {
   auto* option = app.add_option("--config", config_path, "Experiment config (TOML), e.g. configs/chemotaxis.toml");
   if (config_required) option->required();
@@ -187,8 +202,9 @@ int run_in_mpi_job(int argc, char** argv) {
     report("error", e.what());
     return 1;
   }
+  for (const auto& [name, offered] : offered_jobs()) cluster->offer(name, offered);
   if (cluster->rank() > 0) return cluster->serve();
-  job() = {cluster->size(), cluster->evaluators()};
+  job() = {cluster->size(), cluster->evaluators(), &*cluster};
   return with_stdout_written(run_command_line(argc, argv));
 }
 

@@ -243,4 +243,31 @@ nlohmann::json gait_to_json(const GaitSummary& summary) {
   return j;
 }
 
+GaitSummary gait_from_json(const nlohmann::json& j, const std::string& source) {
+  auto optional = [](const nlohmann::json& value, auto type) {
+    return value.is_null() ? std::optional<decltype(type)>() : std::optional(value.get<decltype(type)>());
+  };
+  try {
+    GaitSummary s;
+    s.speed = j.at("speed").get<double>();
+    s.step_frequency = j.at("step_frequency").get<double>();
+    s.duty_factor = j.at("duty_factor").get<double>();
+    s.tripod = optional(j.at("tripod"), bool{});
+    s.tripod_tolerance = j.at("tripod_tolerance").get<double>();
+    s.tripod_deviation = optional(j.at("tripod_deviation"), double{});
+    s.in_phase_deviation = optional(j.at("in_phase_deviation"), double{});
+    s.start_time = j.at("window").at(0).get<double>();
+    s.end_time = j.at("window").at(1).get<double>();
+    s.stable_fraction = optional(j.at("stable_fraction"), double{});
+    s.falls = optional(j.at("falls"), int{});
+    for (const auto& [label, leg] : j.at("legs").items())
+      s.legs.push_back({label, leg.at("swing_onsets").get<int>(), leg.at("step_frequency").get<double>(),
+                        leg.at("duty_factor").get<double>(), optional(leg.at("phase"), double{}),
+                        optional(leg.at("phase_spread"), double{})});
+    return s;
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(source + ": not a gait summary: " + e.what());
+  }
+}
+
 }  // namespace evodyn

@@ -18,10 +18,12 @@ enum class MessageKind : std::uint8_t {
   Load = 1,   // model id, threads, config JSON: load the task model the config names
   Evaluate,   // model id, batch, first index, parameters (flattened), seeds
   Free,       // model id: drop the model
+  Map,        // batch, job name, request, first index, count: run an offered job
   Quit,
   // worker -> rank 0
   Loaded,     // model id, threads, pid, host, fingerprint
-  Results,    // batch, first index, errors, diverged flags
+  Results,    // batch, first index, errors, genomes that diverged
+  Mapped,     // batch, first index, result texts
   Failed,     // pid, host, the error's message
   Stopping,   // the worker was asked to stop (SIGINT, SIGTERM) and leaves the job
   Bye,        // answer to Quit

@@ -3,6 +3,7 @@
 // keep the models and batches of one session apart.
 #include <chrono>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -24,8 +25,12 @@ struct Cluster::State {
   std::vector<Worker> workers;  // ranks 1 .. size - 1, on rank 0
   std::uint32_t next_model = 0;
   std::uint64_t next_batch = 0;
+  // The job stopped (a signal, a lost rank): no batch runs after.
+  bool stopped = false;
   // A worker never answered: MPI_Finalize would wait for it forever, so rank 0 leaves without.
   bool lost = false;
+  // The jobs every rank offers by name (Cluster::offer).
+  std::map<std::string, IndexedJob> jobs;
 
   Worker& worker(int rank_of) { return workers.at(static_cast<std::size_t>(rank_of - 1)); }
   // "rank 2 (pid 4711 on host node7)".

@@ -15,5 +15,7 @@ int Cluster::rank() const { return 0; }
 int Cluster::size() const { return 1; }
 int Cluster::serve() { return 0; }
 EvaluatorFactory Cluster::evaluators() { return {}; }
+void Cluster::offer(const std::string&, IndexedJob) {}
+std::vector<std::string> Cluster::map(const std::string&, const std::string&, std::uint64_t) { return {}; }
 
 }  // namespace evodyn

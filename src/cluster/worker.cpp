@@ -59,6 +59,7 @@ class Worker {
       case MessageKind::Load: return load(m), true;
       case MessageKind::Evaluate: return evaluate(m), true;
       case MessageKind::Free: return models_.erase(m.get<std::uint32_t>()), true;
+      case MessageKind::Map: return map(m), true;
       case MessageKind::Quit:
         cluster::send_message(0, cluster::kReplyTag, MessageWriter(MessageKind::Bye).take());
         return false;
@@ -102,6 +103,25 @@ class Worker {
     reply.put(first);
     reply.put_array(std::span<const double>(result.errors));
     reply.put<std::uint64_t>(result.diverged);
+    cluster::send_message(0, cluster::kReplyTag, reply.take());
+  }
+
+  void map(MessageReader& m) {
+    const auto batch = m.get<std::uint64_t>();
+    const std::string name = m.get_string();
+    const std::string request = m.get_string();
+    const auto first = m.get<std::uint64_t>();
+    const auto count = m.get<std::uint64_t>();
+    const auto job = state_.jobs.find(name);
+    if (job == state_.jobs.end()) throw Error("rank 0 asked for a job this rank does not offer: " + name);
+    MessageWriter reply(MessageKind::Mapped);
+    reply.put(batch);
+    reply.put(first);
+    reply.put(count);
+    for (std::uint64_t k = first; k < first + count; ++k) {
+      throw_if_stop_requested();
+      reply.put_string(job->second(request, k));
+    }
     cluster::send_message(0, cluster::kReplyTag, reply.take());
   }
 

@@ -68,6 +68,9 @@ GaitSummary analyze_gait(const GaitTrace& trace, const GaitOptions& options = {}
 // phase or null), tripod (bool or null), tripod_tolerance, tripod_deviation (or null),
 // in_phase_deviation (or null), and per-leg details.
 nlohmann::json gait_to_json(const GaitSummary& summary);
+// The inverse of gait_to_json (legs in label order, as the JSON object holds them); throws
+// Error naming `source` for JSON of another shape.
+GaitSummary gait_from_json(const nlohmann::json& j, const std::string& source);
 
 // Fig. 13: one row per leg in trace order (first on top), a black bar for every
 // swing, white for stance, time on x. Written atomically as PNG.

@@ -4,8 +4,11 @@
 // the same task models from its own host's files, and evaluates the genomes rank 0 hands out in
 // chunks on demand, with its own threads. Each genome's error depends only on its parameters and
 // seed, so the results are those of one process, whatever the ranks and threads.
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "evodyn/eval/evaluator.hpp"
 
@@ -16,6 +19,10 @@ bool cluster_supported();
 // Whether an MPI launcher (mpirun, mpiexec, srun) started this process, read off the
 // environment it sets: the program then joins the job, otherwise it never touches MPI.
 bool started_by_mpi_launcher();
+
+// A job every rank knows by name: a request (the same text on every rank) and an index give a
+// result text. Rank 0 hands the indices out as it hands out genomes (walks of `analyze gait`).
+using IndexedJob = std::function<std::string(const std::string& request, std::uint64_t index)>;
 
 class Cluster {
  public:
@@ -35,6 +42,11 @@ class Cluster {
   // Rank 0: evaluators that spread every batch over all ranks, rank 0 included. Each checks at
   // its start that every rank loaded a model of the same fingerprint (the same body files).
   EvaluatorFactory evaluators();
+  // Every rank, before serve(): a job rank 0 may hand out.
+  void offer(const std::string& name, IndexedJob job);
+  // Rank 0: job(request, k) for k = 0 .. count - 1 over every rank (one thread of each), in
+  // chunks as genomes are; the results in index order.
+  std::vector<std::string> map(const std::string& name, const std::string& request, std::uint64_t count);
 
   struct State;
 
