@@ -9,6 +9,7 @@
 #include "evodyn/body/insect_generator.hpp"
 #include "evodyn/sim/mujoco_model.hpp"
 #include "evodyn/eval/task.hpp"
+#include "evodyn/tasks/walker/body.hpp"
 #include "support/experiments.hpp"
 #include "support/scratch.hpp"
 
@@ -122,6 +123,47 @@ TEST_F(BodyGenerator, ShippedValuesRegenerateTheShippedInsect) {
   }
 }
 
+struct LegDynamics {
+  double gear, armature, damping;
+};
+
+LegDynamics leg_dynamics(const mjModel* m, const std::string& label) {
+  const int hip = mj_name2id(m, mjOBJ_JOINT, ("hip_" + label).c_str());
+  const int motor = mj_name2id(m, mjOBJ_ACTUATOR, ("swing_" + label).c_str());
+  return {m->actuator_gear[6 * motor], m->dof_armature[m->jnt_dofadr[hip]], m->dof_damping[m->jnt_dofadr[hip]]};
+}
+
+// Beer's LeggedAgent: thrust 0.05 per unit command, swing acceleration 0.5 x 0.05, no swing
+// damping, no velocity decay. The shipped leg: gear 5 over length 15, armature 10, damping 5.
+TEST_F(BodyGenerator, LegDynamicsSetEachQuantityAndKeepTheOthers) {
+  const ModelPtr beer = load_model(
+      write("beer.xml", {.velocity_decay = 0.0, .stance_force = 0.05, .swing_acceleration = 0.025, .swing_speed = 0.0})
+          .string());
+  for (const char* label : {"L1", "R3"}) {
+    const LegDynamics leg = leg_dynamics(beer.get(), label);
+    EXPECT_NEAR(leg.gear, 0.75, 1e-12) << label;
+    EXPECT_NEAR(leg.armature, 30.0, 1e-9) << label;
+    EXPECT_EQ(leg.damping, 0.0) << label;
+  }
+  EXPECT_EQ(beer->dof_damping[beer->jnt_dofadr[mj_name2id(beer.get(), mjOBJ_JOINT, "torso_x")]], 0.0);
+  EXPECT_NEAR(InsectLayout::from_model(beer.get(), "beer.xml").legs[0].thrust_gain, 0.05, 1e-12);
+
+  // Only the swing slowed: the gear (and so the thrust) and the terminal speed 1 stay.
+  const LegDynamics slow = leg_dynamics(load_model(write("slow.xml", {.swing_acceleration = 0.025}).string()).get(), "L2");
+  EXPECT_DOUBLE_EQ(slow.gear, 5.0);
+  EXPECT_NEAR(slow.armature, 200.0, 1e-9);
+  EXPECT_DOUBLE_EQ(slow.damping, 5.0);
+  // Only the thrust: acceleration 0.5 and terminal speed 1 are kept under the new gear.
+  const LegDynamics weak = leg_dynamics(load_model(write("weak.xml", {.stance_force = 0.05}).string()).get(), "R2");
+  EXPECT_NEAR(weak.gear, 0.75, 1e-12);
+  EXPECT_NEAR(weak.gear / weak.armature, 0.5, 1e-12);
+  EXPECT_NEAR(weak.gear / weak.damping, 1.0, 1e-12);
+  // Longer legs with the same stance force get a larger gear.
+  const LegDynamics longer =
+      leg_dynamics(load_model(write("long.xml", {.leg_length = 20.0, .stance_force = 0.05}).string()).get(), "L3");
+  EXPECT_NEAR(longer.gear, 1.0, 1e-12);
+}
+
 TEST_F(BodyGenerator, MassesAndRangeReachTheModel) {
   const ModelPtr m = load_model(
       write("heavy.xml", {.hip_width = 14.0, .torso_mass = 2.5, .velocity_decay = 0.15, .foot_mass = 0.1,
@@ -164,7 +206,10 @@ TEST_F(BodyGenerator, BadTemplatesAndOptionsAreOneLineErrors) {
   no_l1.replace(no_l1.find("\"leg_L1\""), 8, "\"leg_X1\"");
   EXPECT_NE(message_of(no_l1, {}).find("leg_L1"), std::string::npos);
   EXPECT_NE(message_of(shipped_, {.leg_length = -1.0}).find("--leg-length"), std::string::npos);
-  EXPECT_NE(message_of(shipped_, {.velocity_decay = 0.0}).find("--velocity-decay"), std::string::npos);
+  EXPECT_NE(message_of(shipped_, {.velocity_decay = -0.1}).find("--velocity-decay"), std::string::npos);
+  EXPECT_NE(message_of(shipped_, {.stance_force = 0.0}).find("--stance-force"), std::string::npos);
+  EXPECT_NE(message_of(shipped_, {.swing_acceleration = -1.0}).find("--swing-acceleration"), std::string::npos);
+  EXPECT_NE(message_of(shipped_, {.swing_speed = -1.0}).find("--swing-speed"), std::string::npos);
   std::string no_slide = shipped_;
   no_slide.replace(no_slide.find("\"torso_x\""), 9, "\"torso_q\"");
   EXPECT_NE(message_of(no_slide, {.velocity_decay = 0.2}).find("torso_x"), std::string::npos);

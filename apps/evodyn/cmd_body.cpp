@@ -1,5 +1,5 @@
 // evodyn body: write a varied insect MJCF (other leg count, lengths, hips, masses,
-// hip range, velocity decay) from the shipped insect or another template.
+// hip range, velocity decay, stance force, swing dynamics) from the shipped insect or another template.
 #include <iostream>
 
 #include "command.hpp"
@@ -11,7 +11,7 @@
 
 namespace evodyn::cli {
 Command body_command() {
-  return {"body", "Write a varied insect MJCF: legs per side, leg length, hips, masses, hip range, velocity decay", [](CLI::App& app) {
+  return {"body", "Write a varied insect MJCF: legs per side, leg length, hips, masses, hip range, velocity decay, leg dynamics", [](CLI::App& app) {
   struct Options {
     std::string from = "insect.xml", out;
     InsectVariation variation;
@@ -25,9 +25,15 @@ Command body_command() {
   app.add_option("--hip-width", o->variation.hip_width, "Lateral distance between the left and right hips");
   app.add_option("--torso-mass", o->variation.torso_mass, "Mass of the torso");
   app.add_option("--velocity-decay", o->variation.velocity_decay,
-                 "Damping of the torso's forward slide (the paper's velocity-decay term)");
+                 "Damping of the torso's forward slide (the paper's velocity-decay term; 0 = none, as Beer's leg code)");
   app.add_option("--foot-mass", o->variation.foot_mass, "Mass of each foot");
   app.add_option("--range", o->variation.hip_range, "Hip angle limit r: range [-r, r], radians");
+  app.add_option("--stance-force", o->variation.stance_force,
+                 "Force on the body per unit command of a stance leg (Beer's MaxLegForce is 0.05)");
+  app.add_option("--swing-acceleration", o->variation.swing_acceleration,
+                 "A swinging leg's angular acceleration at full command (Beer's code: 0.5 x 0.05 = 0.025)");
+  app.add_option("--swing-speed", o->variation.swing_speed,
+                 "A swinging leg's terminal angular speed at full command; 0 = undamped (Beer's code)");
   return CommandRun([o] {
     const std::string source = resolve_model_path(o->from).string();
     const std::string xml = generate_insect(read_file(source), o->from, o->variation);

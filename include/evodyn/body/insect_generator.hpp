@@ -1,7 +1,7 @@
 #pragma once
 // Varied insect bodies from a template MJCF (mjcf/insect.xml by default): another
-// number of legs per side, longer legs, moved hips, other masses, hip ranges or
-// velocity decay.
+// number of legs per side, longer legs, moved hips, other masses, hip ranges,
+// velocity decay, or another stance force and swing dynamics.
 // Every element that belongs to one leg (its names end in _LABEL: the leg body
 // subtree, the motor, the angle sensor, the foot pin, contact excludes...) is
 // regenerated for each new leg from the template's L1 (left) or R1 (right)
@@ -21,6 +21,13 @@ struct InsectVariation {
   std::optional<double> velocity_decay;  // damping of torso_x: the paper's velocity-decay term
   std::optional<double> foot_mass;
   std::optional<double> hip_range;      // hip angle limit: range [-r, r], radians
+  // A leg's dynamics, each as the quantity it sets (the others keep theirs):
+  std::optional<double> stance_force;        // force on the body per unit command of a stance leg
+                                             // (motor gear = force x leg length)
+  std::optional<double> swing_acceleration;  // a swinging leg's angular acceleration at full command
+                                             // (hip armature = gear / acceleration)
+  std::optional<double> swing_speed;         // its terminal angular speed at full command (hip
+                                             // damping = gear / speed); 0: undamped, as in Beer's code
 };
 
 // Checks the variation's values; Error names the option at fault.
