@@ -1,5 +1,8 @@
 #include "evodyn/base/pending_file.hpp"
 
+#include <dirent.h>
+#include <fcntl.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -16,19 +19,47 @@ constexpr int kSlots = 16;
 struct Slot {
   std::atomic<bool> claimed{false};  // owned by a PendingFile
   std::atomic<bool> used{false};     // path is complete and may be unlinked
+  bool folder = false;
   char path[PATH_MAX];
 };
 Slot slots[kSlots];
 
+// opendir allocates, so the handler lists the folder with the raw getdents64 system call into a
+// static buffer; unlinkat and rmdir are async-signal-safe.
+void remove_folder(const char* path) noexcept {
+  const int fd = ::open(path, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  struct Entry {
+    unsigned long long inode;
+    long long offset;
+    unsigned short length;
+    unsigned char type;
+    char name[1];
+  };
+  static char buffer[4096];
+  for (long n; (n = ::syscall(SYS_getdents64, fd, buffer, sizeof buffer)) > 0;) {
+    for (long at = 0; at < n;) {
+      const auto* entry = reinterpret_cast<const Entry*>(buffer + at);
+      const char* name = entry->name;
+      const bool dots = name[0] == '.' && (name[1] == '\0' || (name[1] == '.' && name[2] == '\0'));
+      if (!dots) ::unlinkat(fd, name, 0);
+      at += entry->length;
+    }
+  }
+  ::close(fd);
+  ::rmdir(path);
+}
+
 }  // namespace
 
-PendingFile::PendingFile(const std::filesystem::path& path) {
+PendingFile::PendingFile(const std::filesystem::path& path, PendingKind kind) {
   const std::string& text = path.native();
   if (text.size() >= PATH_MAX) return;
   for (int k = 0; k < kSlots; ++k) {
     bool expected = false;
     if (!slots[k].claimed.compare_exchange_strong(expected, true)) continue;
     std::memcpy(slots[k].path, text.c_str(), text.size() + 1);
+    slots[k].folder = kind == PendingKind::folder;
     slots[k].used.store(true);
     slot_ = k;
     return;
@@ -43,7 +74,9 @@ PendingFile::~PendingFile() {
 
 void remove_pending_files() noexcept {
   for (Slot& slot : slots)
-    if (slot.used.load()) ::unlink(slot.path);
+    if (slot.used.load() && !slot.folder) ::unlink(slot.path);
+  for (Slot& slot : slots)
+    if (slot.used.load() && slot.folder) remove_folder(slot.path);
 }
 
 }  // namespace evodyn

@@ -4,6 +4,8 @@
 // a whitelist, so titles and colours cannot inject commands.
 #include "evodyn/io/plot.hpp"
 
+#include "evodyn/base/pending_file.hpp"
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -47,15 +49,10 @@ std::string checked_style(const std::string& style) {
   return style;
 }
 
-// Removes the folder on every exit path, including exceptions.
+// Removes the folder on every exit path, including exceptions, and on a second signal.
 class TemporaryFolder {
  public:
-  TemporaryFolder() {
-    std::string pattern = (fs::temp_directory_path() / "evodyn-plot-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) throw Error("plot: cannot create a temporary folder in " +
-                                                fs::temp_directory_path().string());
-    path_ = pattern;
-  }
+  TemporaryFolder() : path_(created_folder()), pending_(path_, PendingKind::folder) {}
   ~TemporaryFolder() {
     std::error_code ignored;
     fs::remove_all(path_, ignored);
@@ -65,7 +62,15 @@ class TemporaryFolder {
   const fs::path& path() const { return path_; }
 
  private:
+  static fs::path created_folder() {
+    std::string pattern = (fs::temp_directory_path() / "evodyn-plot-XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) throw Error("plot: cannot create a temporary folder in " +
+                                                fs::temp_directory_path().string());
+    return pattern;
+  }
+
   fs::path path_;
+  PendingFile pending_;
 };
 
 // Runs `gnuplot script` with stdout and stderr captured in `log`; returns the exit status.
