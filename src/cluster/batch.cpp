@@ -44,27 +44,35 @@ void wind_down(Cluster::State& state, Outbox& outbox, int signal) {
   state.stopped = true;
   outbox.abandon();
   const auto deadline = Clock::now() + kStopGrace;
-  auto still_answering = [&] {
+  if (!await_last_words(state, [&] { return Clock::now() > deadline; })) {
+    std::string lost;
+    for (auto& w : state.workers)
+      if (w.answering) {
+        w.answering = false;
+        lost += (lost.empty() ? "" : ", ") + state.describe(w.rank);
+      }
+    state.lost = true;
+    throw WorkerLost(lost + " stopped answering");
+  }
+  throw StopRequested(signal);
+}
+
+bool await_last_words(Cluster::State& state, const std::function<bool()>& give_up) {
+  auto any_answering = [&] {
     return std::any_of(state.workers.begin(), state.workers.end(), [](const auto& w) { return w.answering; });
   };
   IdleWait idle;
-  while (still_answering() && Clock::now() < deadline) {
+  while (any_answering()) {
     auto received = poll_message(MPI_ANY_SOURCE, kReplyTag);
-    if (!received) {
-      idle.pause();
+    if (received) {
+      const auto kind = received->message.kind();
+      if (kind == MessageKind::Bye || kind == MessageKind::Stopping) state.worker(received->source).answering = false;
       continue;
     }
-    if (received->message.kind() == MessageKind::Stopping) state.worker(received->source).answering = false;
+    if (give_up()) return false;
+    idle.pause();
   }
-  std::string lost;
-  for (auto& w : state.workers)
-    if (w.answering) {
-      w.answering = false;
-      state.lost = true;
-      lost += (lost.empty() ? "" : ", ") + state.describe(w.rank);
-    }
-  if (!lost.empty()) throw WorkerLost(lost + " stopped answering");
-  throw StopRequested(signal);
+  return true;
 }
 
 void run_batch(Cluster::State& state, Outbox& outbox, std::size_t items, std::span<const int> worker_threads,

@@ -4,6 +4,7 @@
 // of the job, so the first are worth a message and the last hold one item per thread); each
 // worker keeps two in hand (one to work on, one already sent) and gets the next as it returns
 // one; rank 0 works through chunks itself between looking at its mailbox.
+#include <functional>
 #include <cstddef>
 #include <span>
 
@@ -36,5 +37,9 @@ void take_common_reply(Cluster::State& state, Outbox& outbox, Received& received
 // within the grace period stopped cleanly, and StopRequested(signal) is thrown; one that does
 // not was lost, and WorkerLost names it. No batch runs after.
 [[noreturn]] void wind_down(Cluster::State& state, Outbox& outbox, int signal);
+
+// Reads replies until every worker has said its last word (Bye after Quit, or Stopping after a
+// signal), skipping results no one wants any more, or until `give_up()`; true when all did.
+bool await_last_words(Cluster::State& state, const std::function<bool()>& give_up);
 
 }  // namespace evodyn::cluster

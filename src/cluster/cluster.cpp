@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "evodyn/base/stop_request.hpp"
+#include "batch.hpp"
 #include "state.hpp"
 #include "transport.hpp"
 
@@ -38,27 +39,14 @@ Cluster::~Cluster() {
   if (state_->rank == 0) {
     for (const auto& w : state_->workers)
       if (w.answering) cluster::send_message(w.rank, cluster::kCommandTag, cluster::MessageWriter(cluster::MessageKind::Quit).take());
-    // Results of chunks rank 0 no longer wants come first; each worker's last word is Bye, or
-    // Stopping when a signal reached it first.
-    cluster::IdleWait idle;
-    std::optional<std::chrono::steady_clock::time_point> give_up;  // set once a stop was requested
-    auto answering = [&] {
-      for (const auto& w : state_->workers)
-        if (w.answering) return true;
-      return false;
+    // Without a stop, every worker answers Quit in the end; after one, those that have not said
+    // they stopped within the grace period are lost.
+    std::optional<std::chrono::steady_clock::time_point> give_up;
+    auto past_grace = [&] {
+      if (stop_requested() && !give_up) give_up = std::chrono::steady_clock::now() + cluster::kStopGrace;
+      return give_up && std::chrono::steady_clock::now() > *give_up;
     };
-    while (answering() && !state_->lost) {
-      auto received = cluster::poll_message(MPI_ANY_SOURCE, cluster::kReplyTag);
-      if (!received) {
-        if (stop_requested() && !give_up) give_up = std::chrono::steady_clock::now() + cluster::kStopGrace;
-        if (give_up && std::chrono::steady_clock::now() > *give_up) state_->lost = true;
-        idle.pause();
-        continue;
-      }
-      const auto kind = received->message.kind();
-      if (kind == cluster::MessageKind::Bye || kind == cluster::MessageKind::Stopping)
-        state_->worker(received->source).answering = false;
-    }
+    if (!state_->lost && !cluster::await_last_words(*state_, past_grace)) state_->lost = true;
   }
   // A lost rank never reaches MPI_Finalize, which would wait for it; mpirun ends the job.
   if (!state_->lost) MPI_Finalize();
