@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# Which term of the body makes evolution settle on a pronk rather than the tripod? Evolves
+# hexapods on variants of the shipped insect that each take one group of a leg's dynamics from
+# Beer's LeggedAgent code, and tallies the gaits of the evolved walkers: WALKS walks of WALK time
+# units from fresh starts each (`evodyn analyze gait --walks`). A seed counts as a statically
+# stable tripod when at least half of its walks are tripods without a fall (the acceptance rule).
+#
+# Variants (`evodyn body` options on mjcf/insect.xml):
+#   shipped  the body as shipped: stance force 1/3 per unit command, swing acceleration 0.5 with a
+#            terminal speed of 1 rad per time unit, velocity decay 0.1
+#   beer     Beer's leg code: stance force 0.05, swing acceleration 0.5 x 0.05 = 0.025, undamped
+#            swing, no velocity decay (his MaxLegForce scales the swing torque too)
+#   swing    only the swing as Beer's (acceleration 0.025, undamped); stance and decay as shipped
+#
+#   SEEDS="1 2 3 4" VARIANTS="beer shipped swing" CONFIG=configs/walker_quick.toml \
+#     OUT=experiments/runs/body_variants bash experiments/walker_body_variants.sh
+# Resumable: finished runs are kept, unfinished ones resume from their checkpoints.
+set -euo pipefail
+
+EVODYN=${EVODYN:-build/bin/evodyn}
+OUT=${OUT:-runs/body_variants}
+CONFIG=${CONFIG:-configs/walker_quick.toml}
+SEEDS=${SEEDS:-"1 2 3 4"}
+VARIANTS=${VARIANTS:-"beer shipped swing"}
+THREADS=${THREADS:-2}
+WALK=${WALK:-220}
+WALKS=${WALKS:-20}
+mkdir -p "$OUT"
+
+body_options() {
+  case "$1" in
+    shipped) ;;
+    beer) echo "--stance-force 0.05 --swing-acceleration 0.025 --swing-speed 0 --velocity-decay 0" ;;
+    swing) echo "--swing-acceleration 0.025 --swing-speed 0" ;;
+    *) echo "unknown variant $1" >&2; exit 1 ;;
+  esac
+}
+
+for variant in $VARIANTS; do
+  body="$OUT/$variant.xml"
+  # shellcheck disable=SC2046  # the options are words
+  [[ -f "$body" ]] || "$EVODYN" body --out "$body" $(body_options "$variant") > /dev/null
+  for seed in $SEEDS; do
+    dir="$OUT/$variant-seed$seed"
+    if [[ ! -f "$dir/result.json" ]]; then
+      if [[ -f "$dir/checkpoint.json" ]]; then
+        "$EVODYN" evolve --resume "$dir" --threads "$THREADS" --quiet
+      else
+        "$EVODYN" evolve --config "$CONFIG" --model "$body" --seed "$seed" --threads "$THREADS" --quiet --out "$dir"
+      fi
+    fi
+    [[ -f "$dir/gait.json" ]] ||
+      "$EVODYN" analyze gait --genome "$dir/best.json" --duration "$WALK" --walks "$WALKS" --json > "$dir/gait.json"
+  done
+done
+
+OUT="$OUT" SEEDS="$SEEDS" VARIANTS="$VARIANTS" python3 - <<'PY' | tee "$OUT/table.md"
+import json, os
+out = os.environ["OUT"]
+print("| body | seed | stable tripods | tripods | all legs in phase | without a fall | speed (min-max) | seed a stable tripod |")
+print("|---|---|---|---|---|---|---|---|")
+for variant in os.environ["VARIANTS"].split():
+    found = 0
+    seeds = os.environ["SEEDS"].split()
+    for seed in seeds:
+        with open(f"{out}/{variant}-seed{seed}/gait.json") as f:
+            w = json.load(f)["walks"]
+        stable = w["stable_tripod"] * 2 >= w["count"]
+        found += stable
+        s = w["speed"]
+        print(f"| {variant} | {seed} | {w['stable_tripod']} | {w['tripod']} | {w['in_phase']} | {w['without_falls']} | "
+              f"{s['mean']:.2f} ({s['min']:.2f}-{s['max']:.2f}) | {'yes' if stable else 'no'} |")
+    print(f"| {variant} | all | | | | | | {found} of {len(seeds)} |")
+PY
