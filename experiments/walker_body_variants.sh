@@ -11,8 +11,12 @@
 #   beer     Beer's leg code: stance force 0.05, swing acceleration 0.5 x 0.05 = 0.025, undamped
 #            swing, no velocity decay (his MaxLegForce scales the swing torque too)
 #   swing    only the swing as Beer's (acceleration 0.025, undamped); stance and decay as shipped
+#   spacing  the shipped leg with the hips 16 apart fore and aft instead of 12.5, so that one
+#            tripod's triangle holds the centre of mass over the leg's whole range (a foot reaches
+#            15 sin 30 = 7.5 fore and aft; the triangle L1 R2 L3 holds it while the feet are less
+#            than half the spacing from their hips)
 #
-#   SEEDS="1 2 3 4" VARIANTS="beer shipped swing" CONFIG=configs/walker_quick.toml \
+#   SEEDS="1 2 3 4" VARIANTS="beer shipped swing spacing" CONFIG=configs/walker_quick.toml \
 #     OUT=experiments/runs/body_variants bash experiments/walker_body_variants.sh
 # Resumable: finished runs are kept, unfinished ones resume from their checkpoints.
 set -euo pipefail
@@ -21,7 +25,7 @@ EVODYN=${EVODYN:-build/bin/evodyn}
 OUT=${OUT:-runs/body_variants}
 CONFIG=${CONFIG:-configs/walker_quick.toml}
 SEEDS=${SEEDS:-"1 2 3 4"}
-VARIANTS=${VARIANTS:-"beer shipped swing"}
+VARIANTS=${VARIANTS:-"beer shipped swing spacing"}
 THREADS=${THREADS:-2}
 WALK=${WALK:-220}
 WALKS=${WALKS:-20}
@@ -32,6 +36,7 @@ body_options() {
     shipped) ;;
     beer) echo "--stance-force 0.05 --swing-acceleration 0.025 --swing-speed 0 --velocity-decay 0" ;;
     swing) echo "--swing-acceleration 0.025 --swing-speed 0" ;;
+    spacing) echo "--hip-spacing 16" ;;
     *) echo "unknown variant $1" >&2; exit 1 ;;
   esac
 }
