@@ -11,12 +11,15 @@
 #   beer     Beer's leg code: stance force 0.05, swing acceleration 0.5 x 0.05 = 0.025, undamped
 #            swing, no velocity decay (his MaxLegForce scales the swing torque too)
 #   swing    only the swing as Beer's (acceleration 0.025, undamped); stance and decay as shipped
+#   decay    the shipped body with the velocity decay of the body before issue 17 (0.5 for 0.1)
 #   spacing  the shipped leg with the hips 16 apart fore and aft instead of 12.5, so that one
 #            tripod's triangle holds the centre of mass over the leg's whole range (a foot reaches
 #            15 sin 30 = 7.5 fore and aft; the triangle L1 R2 L3 holds it while the feet are less
 #            than half the spacing from their hips)
+#   sensor   the shipped body, the controller's angle sensor read as Beer's code reads it: 5 at the
+#            limit pi/6 (task.angle_input_scale = 9.5493) rather than in radians
 #
-#   SEEDS="1 2 3 4" VARIANTS="beer shipped swing spacing" CONFIG=configs/walker_quick.toml \
+#   SEEDS="1 2 3 4" VARIANTS="beer shipped swing spacing decay sensor" CONFIG=configs/walker_quick.toml \
 #     OUT=experiments/runs/body_variants bash experiments/walker_body_variants.sh
 # Resumable: finished runs are kept, unfinished ones resume from their checkpoints.
 set -euo pipefail
@@ -25,7 +28,7 @@ EVODYN=${EVODYN:-build/bin/evodyn}
 OUT=${OUT:-runs/body_variants}
 CONFIG=${CONFIG:-configs/walker_quick.toml}
 SEEDS=${SEEDS:-"1 2 3 4"}
-VARIANTS=${VARIANTS:-"beer shipped swing spacing"}
+VARIANTS=${VARIANTS:-"beer shipped swing spacing decay sensor"}
 THREADS=${THREADS:-2}
 WALK=${WALK:-220}
 WALKS=${WALKS:-20}
@@ -33,11 +36,18 @@ mkdir -p "$OUT"
 
 body_options() {
   case "$1" in
-    shipped) ;;
+    shipped | sensor) ;;
     beer) echo "--stance-force 0.05 --swing-acceleration 0.025 --swing-speed 0 --velocity-decay 0" ;;
     swing) echo "--swing-acceleration 0.025 --swing-speed 0" ;;
     spacing) echo "--hip-spacing 16" ;;
+    decay) echo "--velocity-decay 0.5" ;;
     *) echo "unknown variant $1" >&2; exit 1 ;;
+  esac
+}
+
+config_options() {
+  case "$1" in
+    sensor) echo "--set task.angle_input_scale=9.5493" ;;
   esac
 }
 
@@ -51,7 +61,9 @@ for variant in $VARIANTS; do
       if [[ -f "$dir/checkpoint.json" ]]; then
         "$EVODYN" evolve --resume "$dir" --threads "$THREADS" --quiet
       else
-        "$EVODYN" evolve --config "$CONFIG" --model "$body" --seed "$seed" --threads "$THREADS" --quiet --out "$dir"
+        # shellcheck disable=SC2046
+        "$EVODYN" evolve --config "$CONFIG" --model "$body" $(config_options "$variant") --seed "$seed" \
+          --threads "$THREADS" --quiet --out "$dir"
       fi
     fi
     [[ -f "$dir/gait.json" ]] ||

@@ -127,6 +127,29 @@ TEST(WalkerTask, SensorConditionsOffAndMixed) {
   }
 }
 
+// The scale multiplies the angle before the weights: scale 4 with weights w is scale 1 with 4w
+// (powers of two, so both products are exact), and it changes what the sensor does.
+TEST(WalkerTask, AngleInputScaleMultipliesTheSensorReading) {
+  for (const char* kind : {"leg", "walker"}) {
+    auto task = evodyn::testing::make_task(short_config(kind));
+    const double standing = 180.0 * 180.0;  // (max_speed x duration)^2: no step taken
+    std::vector<double> params;
+    for (std::uint64_t seed = 1; seed < 200 && params.empty(); ++seed) {
+      params = random_params(task->parameters(), seed);
+      if (evaluate(short_config(kind), params, 5) == standing) params.clear();
+    }
+    ASSERT_FALSE(params.empty()) << kind << ": no random controller moves";
+    for (std::size_t i = 35; i < 40; ++i) params[i] *= 0.25;
+    Config scaled = short_config(kind);
+    scaled.set("task.angle_input_scale", 4.0);
+    auto stronger = params;
+    for (std::size_t i = 35; i < 40; ++i) stronger[i] *= 4.0;
+    const double with_scale = evaluate(scaled, params, 5);
+    EXPECT_EQ(with_scale, evaluate(short_config(kind), stronger, 5)) << kind;
+    EXPECT_NE(with_scale, evaluate(short_config(kind), params, 5)) << kind;
+  }
+}
+
 TEST(WalkerTask, LesionRemovesTheSensor) {
   const Config config = short_config("walker");
   auto task = evodyn::testing::make_task(config);

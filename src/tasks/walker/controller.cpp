@@ -76,7 +76,7 @@ void LocomotionDriver::apply_outputs() {
 
 void LocomotionDriver::step() {
   for (int leg = 0; leg < body_.leg_count(); ++leg) {
-    const double angle = sensors_ ? body_.leg_angle(leg) : 0.0;
+    const double angle = sensors_ ? angle_scale_ * body_.leg_angle(leg) : 0.0;
     for (int i = 0; i < kLegNeurons; ++i) net_.set_input(kLegNeurons * leg + i, weights_[i] * angle);
   }
   net_.step(body_.dt());

@@ -26,6 +26,10 @@ void declare_keys(Schema& s, const char* model, bool coupled) {
   s.add({"task.timestep", T::Double, 0.0, "Time units per step, for body and network (0: the model's option timestep)", 0, 1});
   s.add({"task.start_angle_fraction", T::Double, 1.0, "Start leg angles uniform in this fraction of the hip range", 0, 1});
   s.add({"task.neuron_state_range", T::DoubleList, std::vector<double>{-1.0, 1.0}, "Initial neuron states uniform in [lo, hi]"});
+  s.add({"task.angle_input_scale", T::Double, 1.0,
+         "Angle sensor reading per radian of hip angle, before the weight w_s (1: radians; Beer's LeggedAgent "
+         "reads 5 at the limit pi/6, 9.5493)",
+         1e-3, 1e3});
   if (coupled)
     s.add({"task.leg_controller", T::String, std::string(),
            "Modular evolution: a 'leg' genome file (best.json) copied to every leg; only the 10 couplings evolve"});
@@ -79,6 +83,7 @@ WalkerSettings WalkerSettings::from_config(const Config& config) {
   if (range.size() != 2 || !(range[0] <= range[1]))
     throw Error(config.source() + ": task.neuron_state_range: must be [lo, hi] with lo <= hi");
   s.state_range = {range[0], range[1]};
+  s.angle_input_scale = config.get_double("task.angle_input_scale");
   if (config.schema().find("task.leg_controller")) s.leg_controller = config.get_string("task.leg_controller");
   return s;
 }
@@ -121,7 +126,7 @@ WalkerEpisode::WalkerEpisode(const WalkerModel& model)
     : model_(model),
       leg_params_(kLegControllerParams, 0.0),
       body_(model.body_model(), model.layout(), model.settings().timestep),
-      driver_(body_, net_, model.foot_down_threshold()) {
+      driver_(body_, net_, model.foot_down_threshold(), model.settings().angle_input_scale) {
   start_.angles.resize(body_.leg_count());
   start_.states.resize(static_cast<std::size_t>(model.neurons()));
   net_.resize(model.neurons());

@@ -35,8 +35,9 @@ std::span<const double> sensor_weights(std::span<const double> leg_params);
 // Runs a locomotion network on a body: sensing, foot states and hip commands each step.
 class LocomotionDriver {
  public:
-  LocomotionDriver(InsectBody& body, Ctrnn& net, double foot_down_threshold)
-      : body_(body), net_(net), threshold_(foot_down_threshold) {}
+  // angle_scale: the sensor's reading per radian of hip angle, which the weights w_s multiply.
+  LocomotionDriver(InsectBody& body, Ctrnn& net, double foot_down_threshold, double angle_scale)
+      : body_(body), net_(net), threshold_(foot_down_threshold), angle_scale_(angle_scale) {}
   void set_sensor_weights(std::span<const double> weights) { weights_ = weights; }
   void set_sensors(bool on) { sensors_ = on; }
   // Feet follow the current outputs (used at the start of a trial).
@@ -48,6 +49,7 @@ class LocomotionDriver {
   InsectBody& body_;
   Ctrnn& net_;
   double threshold_;
+  double angle_scale_;
   std::span<const double> weights_;
   bool sensors_ = true;
 };
