@@ -18,8 +18,10 @@
 #            than half the spacing from their hips)
 #   sensor   the shipped body, the controller's angle sensor read as Beer's code reads it: 5 at the
 #            limit pi/6 (task.angle_input_scale = 9.5493) rather than in radians
+#   nodpe    the shipped body evolved without Dynamic Parameter Encoding (ga.dpe = false): no zoom
+#            can fix the sign of a coupling weight before the legs' coordination is selected
 #
-#   SEEDS="1 2 3 4" VARIANTS="beer shipped swing spacing decay sensor" CONFIG=configs/walker_quick.toml \
+#   SEEDS="1 2 3 4" VARIANTS="beer shipped swing spacing decay sensor nodpe" CONFIG=configs/walker_quick.toml \
 #     OUT=experiments/runs/body_variants bash experiments/walker_body_variants.sh
 # Resumable: finished runs are kept, unfinished ones resume from their checkpoints.
 set -euo pipefail
@@ -28,7 +30,7 @@ EVODYN=${EVODYN:-build/bin/evodyn}
 OUT=${OUT:-runs/body_variants}
 CONFIG=${CONFIG:-configs/walker_quick.toml}
 SEEDS=${SEEDS:-"1 2 3 4"}
-VARIANTS=${VARIANTS:-"beer shipped swing spacing decay sensor"}
+VARIANTS=${VARIANTS:-"beer shipped swing spacing decay sensor nodpe"}
 THREADS=${THREADS:-2}
 WALK=${WALK:-220}
 WALKS=${WALKS:-20}
@@ -36,7 +38,7 @@ mkdir -p "$OUT"
 
 body_options() {
   case "$1" in
-    shipped | sensor) ;;
+    shipped | sensor | nodpe) ;;
     beer) echo "--stance-force 0.05 --swing-acceleration 0.025 --swing-speed 0 --velocity-decay 0" ;;
     swing) echo "--swing-acceleration 0.025 --swing-speed 0" ;;
     spacing) echo "--hip-spacing 16" ;;
@@ -48,6 +50,7 @@ body_options() {
 config_options() {
   case "$1" in
     sensor) echo "--set task.angle_input_scale=9.5493" ;;
+    nodpe) echo "--set ga.dpe=false" ;;
   esac
 }
 
