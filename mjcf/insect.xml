@@ -43,9 +43,11 @@
     velocity decay: torso_x damping 0.1 (a coasting body loses 63% of its speed in 10 time units,
       about two steps of an evolved walker); the speed is capped at max_speed (Beer's maximum body
       velocity, the speed of the fitness's ideal walker), which a tripod at full thrust reaches.
-    falls: static stability is enforced by the task (body frozen, velocity zero while the centre
-      of mass is outside the support polygon), not by gravity or contacts, which are off: the
-      model is planar.
+    falls: static stability is enforced by the task, not by gravity or contacts, which are off: the
+      model is planar. A body whose centre of mass is outside the support polygon when a step
+      begins does not move (velocity zero); one whose centre of mass leaves the polygon during a
+      step falls where it crosses the edge (the step is cut there, velocity zero), as it would in
+      the paper's continuous time, rather than ending the step beyond it.
   Task constants that belong to the body are custom numerics below:
     max_speed            the body's speed limit along torso_x and the fitness's ideal speed (6)
     foot_down_threshold  a foot is down while its foot neuron's output exceeds this (0.5)

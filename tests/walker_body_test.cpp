@@ -176,6 +176,29 @@ TEST(WalkerBody, UnsupportedBodyDoesNotMove) {
   EXPECT_GT(body.body_x(), 1.0);
 }
 
+// Six feet planted straight out: the front pair sits at x = 12.5, the polygon's front edge. The
+// body pushes, coasts past the legs' range, and falls as its centre of mass crosses that edge:
+// it stops there, velocity zero, rather than ending a step beyond it.
+TEST(WalkerBody, ABodyThatLeavesItsPolygonStopsWhereItCrossed) {
+  ModelPtr model = load_model("insect.xml");
+  InsectBody body(model.get(), InsectLayout::from_model(model.get(), "insect.xml"));
+  body.reset(std::vector<double>(body.leg_count(), 0.0));
+  for (int i = 0; i < body.leg_count(); ++i) {
+    body.set_foot(i, true);
+    body.set_command(i, -1.0);
+  }
+  int falls = 0;
+  for (int k = 0; k < 400; ++k) {
+    body.step();
+    EXPECT_TRUE(!body.walked_supported() || body.stable()) << "a supported step ended outside the polygon at " << k;
+    falls += !body.walked_supported();
+    EXPECT_LE(body.body_x(), 12.5) << k;
+  }
+  EXPECT_GT(falls, 0);
+  EXPECT_NEAR(body.body_x(), 12.5, 6.0 * body.dt() / 4096);
+  EXPECT_NEAR(body.body_velocity(), 0.0, 1e-6);  // what the stance legs' near-massless segments leave
+}
+
 TEST(WalkerBody, OneLegMovesTheBodyOnlyWhileItsFootIsDown) {
   ModelPtr model = load_model("leg.xml");
   InsectBody body(model.get(), InsectLayout::from_model(model.get(), "leg.xml"));

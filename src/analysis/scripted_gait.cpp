@@ -36,11 +36,11 @@ ScriptedWalk walk_scripted_gait(const mjModel* model, const InsectLayout& layout
       body.set_foot(i, down);
       body.set_command(i, down ? gait.stance_command : gait.swing_command);
     }
-    const bool stable = body.stable();
+    body.step();
+    const bool stable = body.walked_supported();
     if (stable) ++stable_steps;
     if (was_stable && !stable) ++walk.falls;
     was_stable = stable;
-    body.step();
   }
   walk.distance = body.body_x() - start;
   walk.speed = walk.distance / duration;

@@ -22,6 +22,7 @@ InsectBody::InsectBody(const mjModel* model, const InsectLayout& layout, double 
   command_.assign(legs, 0.0);
   down_.assign(legs, 0);
   torso_before_.reserve(layout_.torso_qpos.size());
+  torso_after_.reserve(layout_.torso_qpos.size());
   hips_.assign(3 * legs, 0.0);
   down_anchors_.reserve(legs);
   std::vector<double> zero(legs, 0.0);
@@ -148,7 +149,9 @@ void InsectBody::step() {
   mjModel* m = private_model_.get();
   mjData* d = data_.get();
   // A body that is not statically supported has fallen: it does not move and its velocity is
-  // zero (its stance legs, tied to their feet, stay put with it).
+  // zero (its stance legs, tied to their feet, stay put with it). The check at the step's start
+  // alone would let a fast body end a step with its centre of mass outside the polygon: in the
+  // paper's continuous time it falls where it crosses, so the step is cut there (below).
   const bool supported = stable();
   apply_commands(supported);
   torso_before_.clear();
@@ -165,7 +168,34 @@ void InsectBody::step() {
   ++steps_;
   check_divergence(m, d, "insect");
   locate_after_step();
+  walked_supported_ = supported && stable();
+  if (supported && !walked_supported_) stop_where_support_ends();
   follow_planted_feet();
+}
+
+// Torso positions a fraction of the way through the step just taken (0: where it began).
+void InsectBody::place_torso_along_step(double fraction) {
+  mjData* d = data_.get();
+  for (std::size_t k = 0; k < torso_before_.size(); ++k)
+    d->qpos[layout_.torso_qpos[k]] = torso_before_[k] + fraction * (torso_after_[k] - torso_before_[k]);
+  locate_after_step();
+}
+
+// The step began supported and ended outside the polygon: bisect for where the centre of mass
+// crossed its edge (to 1/4096 of the step), leave the body there, and zero its velocity.
+void InsectBody::stop_where_support_ends() {
+  constexpr int kBisections = 12;
+  mjData* d = data_.get();
+  torso_after_.clear();
+  for (int q : layout_.torso_qpos) torso_after_.push_back(d->qpos[q]);
+  double inside = 0.0, outside = 1.0;
+  for (int k = 0; k < kBisections; ++k) {
+    const double middle = 0.5 * (inside + outside);
+    place_torso_along_step(middle);
+    (stable() ? inside : outside) = middle;
+  }
+  place_torso_along_step(inside);
+  for (int v : layout_.torso_dof) d->qvel[v] = 0.0;
 }
 
 // Everything in mjData's world positions waits for the next step's kinematics: nothing on the

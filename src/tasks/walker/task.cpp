@@ -116,9 +116,15 @@ double WalkerModel::error_of(double distance, double duration) const {
 
 double WalkerModel::worst_error() const { return error_of(-max_speed_ * settings_.duration, settings_.duration); }
 
+// The body's rules that live in code rather than in the MJCF (InsectBody): a run made under
+// other rules must not resume under these. 2: a step that leaves the support polygon falls
+// where it crosses the edge (1 checked support only at a step's start).
+constexpr std::uint32_t kBodyRulesRevision = 2;
+
 std::string WalkerModel::fingerprint() const {
   Fingerprint f;
   add_model(f, model_.get());
+  f.add(&kBodyRulesRevision, sizeof kBodyRulesRevision);
   return f.add(fixed_leg_params_).hex();
 }
 

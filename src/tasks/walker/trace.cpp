@@ -43,7 +43,7 @@ WalkTrace trace_walk(const WalkerModel& model, std::span<const double> params, R
     rec.gait.foot_down.push_back(std::move(down));
     rec.gait.leg_angle.push_back(std::move(angle));
     rec.outputs.emplace_back(net.outputs().begin(), net.outputs().end());
-    rec.gait.stable.push_back(body.stable());
+    rec.gait.stable.push_back(body.walked_supported());
   });
   return rec;
 }

@@ -70,8 +70,10 @@ class InsectBody {
   // turns it into a thrust on the body (negative pushes forward), none outside its range unless
   // pushing back into it.
   void set_command(int leg, double command) { command_[leg] = command; }
-  // One mj_step; the forward speed is capped at the layout's max_speed. Throws SimulationDiverged
-  // on a MuJoCo instability warning or a non-finite state.
+  // One mj_step; the forward speed is capped at the layout's max_speed. A body unsupported when
+  // the step begins does not move; one whose centre of mass leaves the support polygon on the way
+  // falls there: it stops where it crossed, its velocity zero. Throws SimulationDiverged on a
+  // MuJoCo instability warning or a non-finite state.
   void step();
 
   // step() leaves the stance legs' segments (not their feet) where the last step began; an
@@ -85,10 +87,15 @@ class InsectBody {
   // Whether the body is supported now: one-legged bodies while the foot is down, else
   // while the centre of mass is inside the polygon of the down feet.
   bool stable() const;
+  // Whether the last step moved the body supported from its start to its end (it did not fall);
+  // before the first step, whether it is supported now. What a walk's falls are counted from.
+  bool walked_supported() const { return steps_ == 0 ? stable() : walked_supported_; }
 
  private:
   void apply_commands(bool supported);
   void cap_forward_speed();
+  void place_torso_along_step(double fraction);
+  void stop_where_support_ends();
   void locate_from_kinematics();
   void locate_after_step();
   void follow_planted_feet();
@@ -100,6 +107,7 @@ class InsectBody {
   std::vector<double> command_;
   std::vector<std::uint8_t> down_;
   std::vector<double> torso_before_;  // torso positions at the start of a step (capacity reserved)
+  std::vector<double> torso_after_;   // and at its end, before a fall cuts it short
   // Where the hips (3 per leg) and the body's centre of mass are now. mj_step leaves mjData's
   // positions where the step began; a body that only translates finds the new places by the
   // torso's displacement, without another pass of MuJoCo's kinematics.
@@ -107,6 +115,7 @@ class InsectBody {
   double centre_[3] = {0, 0, 0};
   mutable std::vector<const double*> down_anchors_;  // scratch of stable() (capacity reserved)
   long steps_ = 0;
+  bool walked_supported_ = false;
 };
 
 }  // namespace evodyn
