@@ -11,8 +11,9 @@ case "$mode" in
 esac
 bash scripts/install-deps.sh
 # Without MPI: Open MPI's own allocations at MPI_Init and MPI_Finalize read as leaks, and its
-# uninstrumented progress engine as races; the release suite runs the MPI tests.
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEVODYN_SANITIZE="$mode" -DEVODYN_BUILD_BENCH=OFF -DEVODYN_MPI=OFF
+# uninstrumented progress engine as races; the release suite runs the MPI tests. Without the
+# Python module: an uninstrumented interpreter cannot load a sanitized one.
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEVODYN_SANITIZE="$mode" -DEVODYN_BUILD_BENCH=OFF -DEVODYN_MPI=OFF -DEVODYN_PYTHON=OFF
 cmake --build "$build" -j"$(nproc)"
 # Suppressions (third-party noise only, each with the reason) live in .ci/<sanitizer>.supp.
 suppress() { [ -f ".ci/$1.supp" ] && echo ":suppressions=$PWD/.ci/$1.supp" || true; }

@@ -6,10 +6,9 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "evodyn/analysis/gait.hpp"
+#include "evodyn/analysis/gait_walks.hpp"
 #include "evodyn/analysis/gait_tally.hpp"
 #include "evodyn/config/json_text.hpp"
-#include "evodyn/tasks/walker/trace.hpp"
 
 namespace evodyn::cli {
 namespace {
@@ -85,40 +84,23 @@ struct WalkRequest {
   }
 };
 
-// The genome, its body and the walk's settings, loaded once per process.
-struct LoadedWalks {
-  explicit LoadedWalks(const WalkRequest& r) : request(r), genome(r.genome.read()) {
-    const std::string& task = genome.config.task_name();
-    if (task != "walker" && task != "leg")
-      throw Error(r.genome.path + ": a '" + task + "' genome; gait analysis needs a walker or leg genome");
-    r.genome.apply_overrides(genome.config);
-    model = load_walker_model(genome.config);
-    duration = r.duration > 0.0 ? r.duration : genome.config.get_double("task.duration");
-    options = {.transient = r.transient.value_or(0.25 * duration), .tripod_tolerance = r.tolerance};
-  }
-  // Walk k draws from the stream of `evodyn replay --seed S`'s walk k, so both show the same walks.
-  WalkTrace walk(std::uint64_t k) const {
-    Rng rng(stream_seed(request.seed, 0, k));
-    return trace_walk(*model, genome.parameters, rng, request.lesion, duration);
-  }
-
-  WalkRequest request;
-  GenomeRecord genome;
-  std::shared_ptr<const WalkerModel> model;
-  double duration = 0.0;
-  GaitOptions options;
-};
+GaitWalks load_walks(const WalkRequest& r) {
+  return GaitWalks(r.genome.read(), r.genome.path,
+                   {.seed = r.seed, .lesion = r.lesion, .duration = r.duration, .transient = r.transient,
+                    .tolerance = r.tolerance},
+                   [&r](Config& config) { r.genome.apply_overrides(config); });
+}
 
 }  // namespace
 
 std::string gait_walk_job(const std::string& request, std::uint64_t index) {
   // A worker rank walks chunk after chunk of one request: the genome and body are read once.
-  static std::optional<std::pair<std::string, LoadedWalks>> loaded;
+  static std::optional<std::pair<std::string, GaitWalks>> loaded;
   if (!loaded || loaded->first != request)
-    loaded.emplace(request, LoadedWalks(WalkRequest::from_json(parse_json_text(request, "a gait request: "))));
-  const LoadedWalks& walks = loaded->second;
+    loaded.emplace(request, load_walks(WalkRequest::from_json(parse_json_text(request, "a gait request: "))));
+  const GaitWalks& walks = loaded->second;
   // Index k is walk k + 1: rank 0 walks the first itself, for its trace.
-  return gait_to_json(analyze_gait(walks.walk(index + 1).gait, walks.options)).dump();
+  return gait_to_json(walks.analyze(walks.walk(index + 1))).dump();
 }
 
 Command analyze_gait_command() {
@@ -146,13 +128,10 @@ Command analyze_gait_command() {
   app.add_flag("--json", o->json, "Print as JSON");
   return CommandRun([o] {
     const WalkRequest request{o->genome, o->seed, o->lesion, o->duration, o->transient, o->tolerance};
-    const LoadedWalks walks(request);
-    const GenomeRecord& genome = walks.genome;
-    const double duration = walks.duration;
-    const GaitOptions& options = walks.options;
+    const GaitWalks walks = load_walks(request);
     const WalkTrace walk = walks.walk(0);
     // The other walks spread over the ranks of an MPI job, if there is one; all N are tallied.
-    std::vector<GaitSummary> summaries = {analyze_gait(walk.gait, options)};
+    std::vector<GaitSummary> summaries = {walks.analyze(walk)};
     if (o->walks > 1) {
       const auto others = static_cast<std::uint64_t>(o->walks - 1);
       const std::vector<std::string> texts = run_job("gait walk", request.to_json().dump(), others);
@@ -164,19 +143,10 @@ Command analyze_gait_command() {
       save_gait_diagram(walk.gait, o->diagram, std::string(walk.sensors ? "with" : "without") + " sensors");
 
     if (o->json) {
-      nlohmann::json j = gait_to_json(summary);
-      j["genome"] = o->genome.path;
-      j["model"] = genome.config.get_string("task.model");
-      j["seed"] = o->seed;
-      j["duration"] = duration;
-      j["transient"] = options.transient;
-      j["sensors"] = walk.sensors;
-      j["distance"] = walk.distance;
-      if (o->walks > 1) j["walks"] = tally_to_json(tally_gaits(summaries));
-      std::cout << j.dump(2) << "\n";
+      std::cout << walks.report(walk, summaries).dump(2) << "\n";
     } else {
       std::cout << "genome          " << o->genome.path << "\nsensors         " << (walk.sensors ? "on" : "off")
-                << "\ndistance        " << fixed(walk.distance, 3) << " in " << duration << " time units\n";
+                << "\ndistance        " << fixed(walk.distance, 3) << " in " << walks.duration() << " time units\n";
       print_table(summary);
       if (o->walks > 1) print_tally(tally_gaits(summaries));
     }

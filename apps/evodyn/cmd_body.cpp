@@ -3,11 +3,8 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "evodyn/base/read_file.hpp"
-#include "evodyn/io/atomic_file.hpp"
 #include "evodyn/body/insect_generator.hpp"
-#include "evodyn/sim/mujoco_model.hpp"
-#include "evodyn/tasks/walker/body.hpp"
+#include "evodyn/io/atomic_file.hpp"
 
 namespace evodyn::cli {
 Command body_command() {
@@ -29,15 +26,10 @@ Command body_command() {
   app.add_option("--foot-mass", o->variation.foot_mass, "Mass of each foot");
   app.add_option("--range", o->variation.hip_range, "Hip angle limit r: range [-r, r], radians");
   return CommandRun([o] {
-    const std::string source = resolve_model_path(o->from).string();
-    const std::string xml = generate_insect(read_file(source), o->from, o->variation);
-    // Nothing is written that MuJoCo cannot load or the walker cannot read legs from.
-    const ModelPtr model = load_model_from_string(xml, o->out);
-    const InsectLayout layout = InsectLayout::from_model(model.get(), o->out);
-    write_file_atomically(o->out, xml);
-    std::cout << "wrote " << o->out << ": " << layout.legs.size() << " legs (";
-    const auto labels = layout.labels();
-    for (std::size_t i = 0; i < labels.size(); ++i) std::cout << (i ? " " : "") << labels[i];
+    const VariedInsect body = make_varied_insect(o->from, o->variation, o->out);
+    write_file_atomically(o->out, body.xml);
+    std::cout << "wrote " << o->out << ": " << body.legs.size() << " legs (";
+    for (std::size_t i = 0; i < body.legs.size(); ++i) std::cout << (i ? " " : "") << body.legs[i];
     std::cout << ")\n";
     return 0;
   });

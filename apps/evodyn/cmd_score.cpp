@@ -6,8 +6,7 @@
 
 #include "command.hpp"
 #include "evodyn/base/stop_request.hpp"
-#include "evodyn/eval/rescore.hpp"
-#include "evodyn/experiment/experiment.hpp"
+#include "evodyn/experiment/score.hpp"
 
 namespace evodyn::cli {
 Command score_command() {
@@ -30,20 +29,17 @@ Command score_command() {
   return CommandRun([o] {
     install_stop_handlers();  // its loops check for a stop request
     const GenomeRecord genome = o->genome.read();
-    Config config = o->as_evolved ? genome.config : genome.config.for_scoring();
-    o->genome.apply_overrides(config);
-    const auto evaluator = make_evaluator(job().evaluators, config, load_task_model(config, tasks()), o->threads);
-    const Rescore r = rescore(*evaluator, genome.parameters, o->seed, o->draws);
+    const nlohmann::json j =
+        score_genome(genome, o->genome.path, tasks(),
+                     {.draws = o->draws, .seed = o->seed, .threads = o->threads, .as_evolved = o->as_evolved,
+                      .overrides = [o](Config& config) { o->genome.apply_overrides(config); },
+                      .evaluators = job().evaluators});
     if (o->json) {
-      nlohmann::json j = {{"genome", o->genome.path}, {"task", config.task_name()}, {"as_evolved", o->as_evolved},
-                          {"draws", o->draws}, {"seed", o->seed}, {"mean", r.mean}, {"std", r.std},
-                          {"diverged", r.diverged}, {"single_draw", genome.error}};
-      if (config.schema().find("task.model")) j["model"] = config.get_string("task.model");
       std::cout << j.dump(2) << "\n";
     } else {
       std::printf("%s: error %.6g +- %.6g over %lld draws%s (single draw during evolution: %.6g)\n",
-                  o->genome.path.c_str(), r.mean, r.std, static_cast<long long>(o->draws),
-                  o->as_evolved ? ", as evolved" : "", genome.error);
+                  o->genome.path.c_str(), j["mean"].get<double>(), j["std"].get<double>(),
+                  static_cast<long long>(o->draws), o->as_evolved ? ", as evolved" : "", genome.error);
     }
     return 0;
   });

@@ -13,6 +13,7 @@
 #include "evodyn/cluster/cluster.hpp"
 #include "evodyn/eval/evaluator.hpp"
 #include "evodyn/io/genome_file.hpp"
+#include "evodyn/sim/build_identity.hpp"
 #include "evodyn/tasks/task_list.hpp"
 
 namespace evodyn::cli {
@@ -36,11 +37,6 @@ Command analyze_behavior_command();
 Command analyze_clamp_command();
 Command analyze_gait_command();
 Command analyze_scripted_command();
-
-// "evodyn 0.1.0 (commit 1a2b3c4), MuJoCo 2.2.2": what `evodyn --version` prints.
-std::string version_text();
-// The same as {"evodyn", "commit", "mujoco"}: what result.json records as "build".
-nlohmann::json build_identity();
 
 // The processes evaluating for this command: this one alone, or the ranks of an MPI job
 // (set by main before a command runs).

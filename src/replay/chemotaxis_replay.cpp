@@ -6,10 +6,11 @@
 #include <sstream>
 
 #include "evodyn/io/atomic_file.hpp"
-#include "evodyn/base/number_format.hpp"
 #include "evodyn/base/stop_request.hpp"
 #include "evodyn/io/plot.hpp"
+#include "evodyn/base/error.hpp"
 #include "evodyn/replay/replay.hpp"
+#include "evodyn/replay/trace_table.hpp"
 #include "evodyn/tasks/chemotaxis/trace.hpp"
 
 namespace evodyn {
@@ -17,23 +18,36 @@ namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 
-std::string csv_header(const ChemotaxisLayout& layout) {
-  std::string h = "trial,time,x,y,heading,distance";
-  for (const auto& site : layout.sensor_sites) h += ",intensity_" + site;
-  for (const auto& n : layout.neuron_names) h += ",state_" + n;
-  for (const auto& n : layout.neuron_names) h += ",output_" + n;
-  return h + "\n";
+TraceTable trial_table(const ChemotaxisLayout& layout, std::size_t trial, const ChemotaxisTrace& t) {
+  TraceTable table;
+  auto add = [&](std::string name, std::vector<double> values) {
+    table.names.push_back(std::move(name));
+    table.columns.push_back(std::move(values));
+  };
+  add("trial", std::vector<double>(t.time.size(), static_cast<double>(trial)));
+  add("time", t.time);
+  add("x", t.x);
+  add("y", t.y);
+  add("heading", t.heading);
+  add("distance", t.distance);
+  auto per_step = [&](const std::vector<std::vector<double>>& rows, std::size_t k) {
+    std::vector<double> column;
+    for (const auto& row : rows) column.push_back(row[k]);
+    return column;
+  };
+  for (std::size_t k = 0; k < layout.sensor_sites.size(); ++k)
+    add("intensity_" + layout.sensor_sites[k], per_step(t.intensity, k));
+  for (std::size_t n = 0; n < layout.neuron_names.size(); ++n) add("state_" + layout.neuron_names[n], per_step(t.state, n));
+  for (std::size_t n = 0; n < layout.neuron_names.size(); ++n)
+    add("output_" + layout.neuron_names[n], per_step(t.output, n));
+  return table;
 }
 
-void append_rows(std::ostringstream& csv, std::size_t trial, const ChemotaxisTrace& t) {
-  for (std::size_t i = 0; i < t.time.size(); ++i) {
-    csv << trial << ',' << format_shortest(t.time[i]) << ',' << format_shortest(t.x[i]) << ','
-        << format_shortest(t.y[i]) << ',' << format_shortest(t.heading[i]) << ',' << format_shortest(t.distance[i]);
-    for (double v : t.intensity[i]) csv << ',' << format_shortest(v);
-    for (double v : t.state[i]) csv << ',' << format_shortest(v);
-    for (double v : t.output[i]) csv << ',' << format_shortest(v);
-    csv << '\n';
-  }
+// A lesioned agent smells nothing.
+Config played_config(const GenomeRecord& genome, bool lesion_sensors) {
+  Config config = genome.config;
+  if (lesion_sensors) config.set("task.sensor_gain", 0.0);
+  return config;
 }
 
 Figure trajectory_figure(const ChemotaxisArena& arena, const std::vector<ChemotaxisStart>& starts,
@@ -77,8 +91,7 @@ std::vector<Figure> neuron_panels(const ChemotaxisLayout& layout, const Chemotax
 }  // namespace
 
 void replay_chemotaxis(const GenomeRecord& genome, const ReplayOptions& options) {
-  Config config = genome.config;
-  if (options.lesion_sensors) config.set("task.sensor_gain", 0.0);
+  const Config config = played_config(genome, options.lesion_sensors);
   const ChemotaxisModel model(config);
   ChemotaxisEpisode episode(model);
   episode.agent().set_parameters(genome.parameters);
@@ -86,8 +99,7 @@ void replay_chemotaxis(const GenomeRecord& genome, const ReplayOptions& options)
   const auto starts = play_starts(model, options.starts, options.random_starts, options.seed);
   const double radius = config.get_double("task.success_radius");
 
-  std::ostringstream csv;
-  csv << csv_header(model.layout());
+  std::string csv;
   std::vector<ChemotaxisTrace> traces;
   nlohmann::json trials = nlohmann::json::array();
   double squared = 0.0;
@@ -97,7 +109,9 @@ void replay_chemotaxis(const GenomeRecord& genome, const ReplayOptions& options)
     Rng rng = play_rng(options.seed, k);
     traces.push_back(trace_chemotaxis_trial(episode, starts[k], rng, steps));
     const double d = traces.back().distance.back();
-    append_rows(csv, k, traces.back());
+    const TraceTable table = trial_table(model.layout(), k, traces.back());
+    if (k == 0) csv += table_csv_header(table);
+    csv += table_csv_rows(table);
     trials.push_back({{"start", {starts[k].x, starts[k].y, starts[k].heading / kDegree}},
                       {"final_distance", d},
                       {"within_radius", d <= radius}});
@@ -112,7 +126,7 @@ void replay_chemotaxis(const GenomeRecord& genome, const ReplayOptions& options)
   summary["success_fraction"] = within / n;
   summary["mean_squared_distance"] = squared / n;
   summary["heading_unit"] = "degrees";
-  write_file_atomically(options.out / "trajectory.csv", csv.str());
+  write_file_atomically(options.out / "trajectory.csv", csv);
   write_file_atomically(options.out / "summary.json", summary.dump(2) + "\n");
   if (!gnuplot_available()) {
     if (options.warn) options.warn("gnuplot not found, figures skipped");
@@ -123,6 +137,19 @@ void replay_chemotaxis(const GenomeRecord& genome, const ReplayOptions& options)
   title << "Chemotaxis: " << starts.size() << " starts, " << within << " end within " << radius << " px";
   save_png(options.out / "trajectories.png", trajectory_figure(model.arena(), starts, traces, title.str()));
   save_png(options.out / "neurons.png", neuron_panels(model.layout(), traces.front()), 900, 900);
+}
+
+TraceTable play_chemotaxis_trial(const GenomeRecord& genome, const PlayOptions& options) {
+  const ChemotaxisModel model(played_config(genome, options.lesion_sensors));
+  ChemotaxisEpisode episode(model);
+  episode.agent().set_parameters(genome.parameters);
+  const auto starts = play_starts(model, {}, 0, options.seed);
+  if (options.trial >= starts.size())
+    throw Error("trial " + std::to_string(options.trial) + ": the task has " + std::to_string(starts.size()) +
+                " starts (0 to " + std::to_string(starts.size() - 1) + ")");
+  Rng rng = play_rng(options.seed, options.trial);
+  return trial_table(model.layout(), options.trial,
+                     trace_chemotaxis_trial(episode, starts[options.trial], rng, model.steps()));
 }
 
 }  // namespace evodyn

@@ -4,37 +4,42 @@
 // the gait diagram (Fig. 13), and summary.json with each walk's gait analysis.
 // A start given with --start is the legs' angle as a fraction of their range
 // (-0.95: 95% of full backward, as in Figs. 11-12), one value or one per leg.
-#include <sstream>
 
 #include "evodyn/analysis/gait.hpp"
 #include "evodyn/io/atomic_file.hpp"
-#include "evodyn/base/number_format.hpp"
 #include "evodyn/base/stop_request.hpp"
 #include "evodyn/io/plot.hpp"
 #include "evodyn/replay/replay.hpp"
+#include "evodyn/replay/trace_table.hpp"
 #include "evodyn/tasks/walker/task.hpp"
 
 namespace evodyn {
 namespace {
 
-std::string trace_csv(const WalkTrace& walk) {
+TraceTable walk_table(const WalkTrace& walk) {
   const GaitTrace& g = walk.gait;
-  std::ostringstream csv;
-  csv << "time,body_x,body_velocity,stable";
-  for (const auto& leg : g.legs) csv << ",angle_" << leg;
-  for (const auto& leg : g.legs) csv << ",foot_down_" << leg;
-  for (const auto& name : walk.neuron_names) csv << ",out_" << name;
-  csv << "\n";
-  for (std::size_t s = 0; s < g.time.size(); ++s) {
-    csv << format_shortest(g.time[s]) << ',' << format_shortest(g.body_x[s]) << ','
-        << format_shortest(g.body_velocity[s]) << ',' << int(g.stable[s]);
-    for (double a : g.leg_angle[s]) csv << ',' << format_shortest(a);
-    for (auto down : g.foot_down[s]) csv << ',' << int(down);
-    for (double o : walk.outputs[s]) csv << ',' << format_shortest(o);
-    csv << "\n";
-  }
-  return csv.str();
+  TraceTable table;
+  auto add = [&](std::string name, std::vector<double> values) {
+    table.names.push_back(std::move(name));
+    table.columns.push_back(std::move(values));
+  };
+  add("time", g.time);
+  add("body_x", g.body_x);
+  add("body_velocity", g.body_velocity);
+  add("stable", std::vector<double>(g.stable.begin(), g.stable.end()));
+  auto per_step = [&](const auto& rows, std::size_t k) {
+    std::vector<double> column;
+    for (const auto& row : rows) column.push_back(static_cast<double>(row[k]));
+    return column;
+  };
+  for (std::size_t leg = 0; leg < g.legs.size(); ++leg) add("angle_" + g.legs[leg], per_step(g.leg_angle, leg));
+  for (std::size_t leg = 0; leg < g.legs.size(); ++leg) add("foot_down_" + g.legs[leg], per_step(g.foot_down, leg));
+  for (std::size_t n = 0; n < walk.neuron_names.size(); ++n) add("out_" + walk.neuron_names[n], per_step(walk.outputs, n));
+  return table;
 }
+
+// Walk k of a replay: its start and neuron states do not depend on how many walks are played.
+Rng walk_rng(std::uint64_t seed, std::size_t k) { return Rng(stream_seed(seed, 0, k)); }
 
 std::string condition(const WalkTrace& walk) { return walk.sensors ? "with sensors" : "without sensors"; }
 
@@ -73,12 +78,13 @@ void replay_walker(const GenomeRecord& genome, const ReplayOptions& options) {
   std::vector<WalkTrace> recordings;
   for (int k = 0; k < count; ++k) {
     throw_if_stop_requested();  // between whole files
-    Rng rng(stream_seed(options.seed, 0, static_cast<std::uint64_t>(k)));
+    Rng rng = walk_rng(options.seed, static_cast<std::size_t>(k));
     std::span<const double> fractions;
     if (!options.starts.empty()) fractions = options.starts[k];
     WalkTrace walk = trace_walk(*model, genome.parameters, rng, options.lesion_sensors, options.duration, fractions);
     const std::string name = "trace_" + std::to_string(k) + ".csv";
-    write_file_atomically(options.out / name, trace_csv(walk));
+    const TraceTable table = walk_table(walk);
+    write_file_atomically(options.out / name, table_csv_header(table) + table_csv_rows(table));
     const double duration = walk.gait.time.back();
     const GaitSummary gait = analyze_gait(walk.gait, GaitOptions{.transient = 0.25 * duration});
     walks.push_back({{"trace", name},
@@ -108,6 +114,12 @@ void replay_walker(const GenomeRecord& genome, const ReplayOptions& options) {
     save_png(options.out / ("neurons" + suffix), neuron_panels(walk), 900, 900);
     save_gait_diagram(walk.gait, options.out / ("gait" + suffix), "Gait (" + condition(walk) + ")");
   }
+}
+
+TraceTable play_walker_trial(const GenomeRecord& genome, const PlayOptions& options) {
+  const auto model = load_walker_model(genome.config);
+  Rng rng = walk_rng(options.seed, options.trial);
+  return walk_table(trace_walk(*model, genome.parameters, rng, options.lesion_sensors, 0.0));
 }
 
 }  // namespace evodyn

@@ -8,6 +8,7 @@
 // element, renamed consistently, so the walker task finds the new legs by name.
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace evodyn {
 
@@ -30,5 +31,15 @@ void check_variation(const InsectVariation& variation);
 // without leg_L1, or malformed XML).
 std::string generate_insect(const std::string& template_xml, const std::string& source,
                             const InsectVariation& variation);
+
+struct VariedInsect {
+  std::string xml;
+  std::vector<std::string> legs;  // the labels the walker task finds, in body order
+};
+
+// `evodyn body`: the varied insect from the MJCF file `from` (a bare name such as insect.xml
+// is looked up among the shipped files), checked to load in MuJoCo and to read as a walker
+// with legs; `out` names it in errors. Nothing is written.
+VariedInsect make_varied_insect(const std::string& from, const InsectVariation& variation, const std::string& out);
 
 }  // namespace evodyn
