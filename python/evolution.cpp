@@ -107,9 +107,11 @@ void bind_evolution(py::module_& m) {
       .def_property_readonly("dir", &Evolution::dir)
       .def_property_readonly("log",
                              [](const Evolution& e) {
-                               return py::module_::import("pandas").attr("read_csv")((e.dir() / "log.csv").string());
+                               // pandas' default parser can miss a double by an ulp; log.csv holds exact ones.
+                               return py::module_::import("pandas").attr("read_csv")(
+                                   (e.dir() / "log.csv").string(), py::arg("float_precision") = "round_trip");
                              },
-                             "log.csv as a pandas DataFrame, one row per generation")
+                             "log.csv as a pandas DataFrame, one row per generation, each number as written")
       .def_property_readonly(
           "best",
           [](const Evolution& e) {

@@ -41,6 +41,16 @@ def test_a_step_is_one_generation(tmp_path):
     assert run.best.error == run.log["best_ever"].iloc[0]
 
 
+def test_the_log_holds_the_numbers_of_log_csv(chemotaxis_run, tmp_path):
+    config = evodyn.Config.load(config_path("chemotaxis"), CHEMOTAXIS)
+    run = evodyn.Evolution(config, out=tmp_path / "run", threads=2)
+    run.run()
+    lines = (tmp_path / "run" / "log.csv").read_text().splitlines()
+    header = lines[0].split(",")
+    for row, line in zip(run.log.itertuples(index=False), lines[1:]):
+        assert list(row) == [float(field) for field in line.split(",")], header
+
+
 def test_ctrl_c_stops_between_generations_and_the_run_resumes(chemotaxis_run, tmp_path):
     config = evodyn.Config.load(config_path("chemotaxis"), CHEMOTAXIS)
     run = evodyn.Evolution(config, out=tmp_path / "run", threads=2)
