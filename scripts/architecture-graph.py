@@ -8,7 +8,7 @@ import sys
 
 text = open(sys.argv[1]).read()
 names = {node: label.split("\\n")[0] for node, label in re.findall(r'"(node\d+)"\s*\[\s*label\s*=\s*"([^"]*)"', text)}
-edges = set(re.findall(r'"(node\d+)"\s*->\s*"(node\d+)"', text))
+edges = {(a, b) for a, b in re.findall(r'"(node\d+)"\s*->\s*"(node\d+)"', text) if a != b}  # a module target lists itself
 # The umbrella target evodyn::evodyn only forwards: the CLI depends on what it links.
 umbrella = [n for n, name in names.items() if name == "evodyn_all"]
 for u in umbrella:
