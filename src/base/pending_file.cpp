@@ -29,21 +29,14 @@ Slot slots[kSlots];
 void remove_folder(const char* path) noexcept {
   const int fd = ::open(path, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return;
-  struct Entry {
-    unsigned long long inode;
-    long long offset;
-    unsigned short length;
-    unsigned char type;
-    char name[1];
-  };
-  static char buffer[4096];
+  alignas(dirent64) static char buffer[4096];
   for (long n; (n = ::syscall(SYS_getdents64, fd, buffer, sizeof buffer)) > 0;) {
     for (long at = 0; at < n;) {
-      const auto* entry = reinterpret_cast<const Entry*>(buffer + at);
-      const char* name = entry->name;
+      const auto* entry = reinterpret_cast<const dirent64*>(buffer + at);
+      const char* name = entry->d_name;
       const bool dots = name[0] == '.' && (name[1] == '\0' || (name[1] == '.' && name[2] == '\0'));
       if (!dots) ::unlinkat(fd, name, 0);
-      at += entry->length;
+      at += entry->d_reclen;
     }
   }
   ::close(fd);

@@ -49,6 +49,7 @@ void InsectBody::reset(std::span<const double> angles) {
 
 void InsectBody::set_foot(int index, bool down) {
   if (foot_down(index) == down) return;
+  support_known_ = false;
   mjModel* m = private_model_.get();
   mjData* d = data_.get();
   const LegLayout& leg = layout_.legs[index];
@@ -152,7 +153,7 @@ void InsectBody::step() {
   // zero (its stance legs, tied to their feet, stay put with it). The check at the step's start
   // alone would let a fast body end a step with its centre of mass outside the polygon: in the
   // paper's continuous time it falls where it crosses, so the step is cut there (below).
-  const bool supported = stable();
+  const bool supported = support_known_ ? support_ : stable();
   apply_commands(supported);
   torso_before_.clear();
   for (int q : layout_.torso_qpos) torso_before_.push_back(d->qpos[q]);
@@ -170,6 +171,8 @@ void InsectBody::step() {
   locate_after_step();
   walked_supported_ = supported && stable();
   if (supported && !walked_supported_) stop_where_support_ends();
+  support_known_ = true;
+  support_ = supported;
   follow_planted_feet();
 }
 
@@ -201,6 +204,7 @@ void InsectBody::stop_where_support_ends() {
 // Everything in mjData's world positions waits for the next step's kinematics: nothing on the
 // way needs more than the hips and the centre, except an observer that draws the body.
 void InsectBody::refresh_kinematics() {
+  support_known_ = false;  // the fresh centre may differ from the shifted one in its last bits
   mj_kinematics(private_model_.get(), data_.get());
   mj_comPos(private_model_.get(), data_.get());  // the Jacobian mj_applyFT uses for the thrust
   locate_from_kinematics();

@@ -116,6 +116,11 @@ class InsectBody {
   mutable std::vector<const double*> down_anchors_;  // scratch of stable() (capacity reserved)
   long steps_ = 0;
   bool walked_supported_ = false;
+  // Support where the last step left the body, which the next step starts from unless a foot, a
+  // reset or fresh kinematics changed it: a step ends supported exactly when it began so (a step
+  // that would leave the polygon stops inside it), so the polygon is tested once per step.
+  bool support_known_ = false;
+  bool support_ = false;
 };
 
 }  // namespace evodyn
