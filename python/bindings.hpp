@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "evodyn/eval/task.hpp"
 #include "evodyn/io/genome_file.hpp"
 
 namespace evodyn::python {
@@ -18,6 +19,14 @@ void bind_episodes(py::module_& m);
 void bind_analysis(py::module_& m);
 void bind_body(py::module_& m);
 void bind_evolution(py::module_& m);
+void bind_render(py::module_& m);
+void bind_python_task(py::module_& m);
+
+// The shipped task kinds and the ones registered from Python (python_task.cpp), as a copy:
+// a registration during a call cannot move the kinds that call is using.
+std::vector<TaskKind> task_catalog();
+// Whether a Ctrl-C landed inside a Python task since the last call (the call clears it).
+bool python_task_interrupted();
 
 // Points base/data_dir.hpp at the shipped files that lie beside this module.
 void find_shipped_files();

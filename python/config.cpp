@@ -6,7 +6,6 @@
 #include "evodyn/cluster/cluster.hpp"
 #include "evodyn/experiment/describe.hpp"
 #include "evodyn/experiment/experiment.hpp"
-#include "evodyn/tasks/task_list.hpp"
 
 namespace evodyn::python {
 namespace {
@@ -29,6 +28,12 @@ std::string toml_text(const py::handle& value) {
                        py::repr(value).cast<std::string>());
 }
 
+// `config` with a dict of overrides applied as the CLI's --set.
+Config with_overrides(Config config, const py::dict& overrides) {
+  for (const auto& assignment : assignments(overrides)) config.set_from_string(assignment);
+  return config;
+}
+
 }  // namespace
 
 std::vector<std::string> assignments(const py::dict& overrides) {
@@ -45,13 +50,23 @@ void bind_config(py::module_& m) {
       .def_static(
           "load",
           [](const std::filesystem::path& path, const py::dict& overrides) {
-            const std::vector<std::string> set = assignments(overrides);
-            Config config = load_experiment(path.string(), shipped_task_kinds());
-            for (const auto& assignment : set) config.set_from_string(assignment);
-            return config;
+            return with_overrides(load_experiment(path.string(), task_catalog()), overrides);
           },
           py::arg("path"), py::arg("overrides") = py::dict(),
           "Reads a TOML experiment; overrides such as {'ga.mutation_rate': 0.008} act as the CLI's --set")
+      .def_static(
+          "from_toml",
+          [](const std::string& text, const py::dict& overrides) {
+            return with_overrides(experiment_from_toml(text, "<toml text>", task_catalog()), overrides);
+          },
+          py::arg("text"), py::arg("overrides") = py::dict(), "Reads an experiment from TOML text, as load reads a file")
+      .def_static(
+          "defaults",
+          [](const std::string& task, const py::dict& overrides) {
+            return with_overrides(experiment_defaults(task, task_catalog()), overrides);
+          },
+          py::arg("task"), py::arg("overrides") = py::dict(),
+          "The experiment of task `task` (shipped or registered) with every key at its default, then `overrides`")
       .def_property_readonly("task", &Config::task_name)
       .def_property_readonly("source", &Config::source)
       .def("as_dict", [](const Config& c) { return to_python(c.to_json()); }, "Every key and its value")
@@ -68,7 +83,7 @@ void bind_config(py::module_& m) {
   m.def(
       "info",
       [](const Config& config) {
-        nlohmann::json j = describe_experiment(config, shipped_task_kinds());
+        nlohmann::json j = describe_experiment(config, task_catalog());
         j["evaluation"] = {{"mpi_built", cluster_supported()}, {"ranks", 1}};
         return to_python(j);
       },

@@ -12,7 +12,6 @@
 #include "evodyn/run/checkpoint.hpp"
 #include "evodyn/run/evolution_run.hpp"
 #include "evodyn/sim/build_identity.hpp"
-#include "evodyn/tasks/task_list.hpp"
 
 namespace evodyn::python {
 namespace {
@@ -30,17 +29,21 @@ class Evolution {
 
   py::dict step() {
     RunSummary s;
+    const std::vector<TaskKind> catalog = task_catalog();
     {
       py::gil_scoped_release evaluating;
       RunOptions options;
       options.threads = threads_;
       options.pause_after_generations = 1;
       options.build = build_identity();
-      s = started_ ? resume_run(dir_, shipped_task_kinds(), options)
-                   : start_run(*config_, dir_, shipped_task_kinds(), options);
+      s = started_ ? resume_run(dir_, catalog, options) : start_run(*config_, dir_, catalog, options);
     }
     started_ = true;
     finished_ = s.finished;
+    if (python_task_interrupted()) {  // the generation was finished and checkpointed first
+      PyErr_SetNone(PyExc_KeyboardInterrupt);
+      throw py::error_already_set();
+    }
     return summary(s);
   }
 
@@ -116,7 +119,7 @@ void bind_evolution(py::module_& m) {
           "best",
           [](const Evolution& e) {
             const fs::path path = e.dir() / "best.json";
-            return Genome{read_genome(path, shipped_task_kinds()), path.string()};
+            return Genome{read_genome(path, task_catalog()), path.string()};
           },
           "best.json: the best genome so far, the chosen one once the run finished");
 }

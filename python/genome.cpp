@@ -7,7 +7,6 @@
 #include "evodyn/experiment/experiment.hpp"
 #include "evodyn/experiment/score.hpp"
 #include "evodyn/run/run_outputs.hpp"
-#include "evodyn/tasks/task_list.hpp"
 
 namespace evodyn::python {
 
@@ -15,7 +14,7 @@ void bind_genome(py::module_& m) {
   py::class_<Genome>(m, "Genome", "A saved genome: its experiment's config, bits, decoded parameters and scores")
       .def_static(
           "load",
-          [](const std::filesystem::path& path) { return Genome{read_genome(path, shipped_task_kinds()), path.string()}; },
+          [](const std::filesystem::path& path) { return Genome{read_genome(path, task_catalog()), path.string()}; },
           py::arg("path"), "Reads a genome file (best.json, or one record of structures.json saved alone)")
       .def(
           "save", [](const Genome& g, const std::filesystem::path& path) { write_genome(path, g.record); }, py::arg("path"),
@@ -46,9 +45,10 @@ void bind_genome(py::module_& m) {
         if (draws < 1) throw py::value_error("draws must be at least 1");
         const std::vector<std::string> set = assignments(overrides);
         nlohmann::json j;
+        const std::vector<TaskKind> catalog = task_catalog();
         {
           py::gil_scoped_release evaluating;
-          j = score_genome(genome.record, genome.source, shipped_task_kinds(),
+          j = score_genome(genome.record, genome.source, catalog,
                            {.draws = draws, .seed = seed, .threads = threads, .as_evolved = as_evolved,
                             .overrides = [&set](Config& config) {
                               for (const auto& assignment : set) config.set_from_string(assignment);

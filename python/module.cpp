@@ -13,4 +13,6 @@ PYBIND11_MODULE(evodyn, m) {
   bind_analysis(m);
   bind_evolution(m);
   bind_body(m);
+  bind_render(m);
+  bind_python_task(m);
 }

@@ -7,7 +7,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
   libpng-dev gnuplot-nox ffmpeg jq
   openmpi-bin libopenmpi-dev
-  pybind11-dev python3-pybind11 python3-numpy python3-pandas python3-pytest
+  pybind11-dev python3-pybind11 python3-numpy python3-pandas python3-pytest python3-pil
+  python3-matplotlib jupyter-nbconvert python3-ipykernel python3-nbclient
 )
 missing=()
 for p in "${packages[@]}"; do

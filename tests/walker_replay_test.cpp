@@ -47,7 +47,9 @@ TEST_F(WalkerReplay, WritesOneTraceRowPerStep) {
     ASSERT_EQ(rows.size(), 1u + 201u) << "header + the start + 200 steps of 0.1";
     const std::string& header = rows.front();
     EXPECT_EQ(header.rfind("time,body_x,body_velocity,stable,angle_", 0), 0u) << header;
-    EXPECT_NE(header.find(task == "leg" ? "out_R1.inter_b" : "out_R3.inter_b"), std::string::npos) << header;
+    const std::string last = task == "leg" ? "R1.inter_b" : "R3.inter_b";
+    for (const std::string column : {"out_", "state_", "input_"})
+      EXPECT_NE(header.find(column + last), std::string::npos) << header;
     const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
     EXPECT_EQ(summary["lesion"], true);
     EXPECT_EQ(summary["walks"][0]["sensors"], false);

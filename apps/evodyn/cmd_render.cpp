@@ -3,7 +3,6 @@
 
 #include "command.hpp"
 #include "evodyn/base/stop_request.hpp"
-#include "evodyn/base/error.hpp"
 #include "evodyn/experiment/experiment.hpp"
 #include "evodyn/render/render_episode.hpp"
 
@@ -58,11 +57,7 @@ Command render_command() {
   return CommandRun([o] {
     install_stop_handlers();  // its loops check for a stop request
     GenomeRecord genome = o->genome.load();
-    if (o->lesion) {
-      if (!genome.config.schema().find("task.sensors"))
-        throw Error("--lesion: task '" + genome.config.task_name() + "' has no task.sensors key to switch off");
-      genome.config.set("task.sensors", std::string("off"));
-    }
+    if (o->lesion) switch_sensors_off(genome.config, "--lesion");
     o->film.video = !o->no_video;
     o->film.time_label = !o->no_label;
     o->film.trail = !o->no_trail;

@@ -64,6 +64,12 @@ Encoding make_encoding(const Config& config, const std::vector<ParamSpec>& param
                   choices::value_of(choices::kGrids, config, "encoding.grid"));
 }
 
+void switch_sensors_off(Config& config, const std::string& option) {
+  if (!config.schema().find("task.sensors"))
+    throw Error(option + ": task '" + config.task_name() + "' has no task.sensors key to switch off");
+  config.set("task.sensors", std::string("off"));
+}
+
 TaskModelPtr load_task_model(const Config& config, TaskCatalog catalog) {
   return find_task_kind(catalog, config.task_name()).load(config);
 }

@@ -48,12 +48,15 @@ std::vector<int> filmstrip_indices(int frames, int count) {
 class FrameRecorder : public StepObserver {
  public:
   FrameRecorder(const RenderSettings& render, const CameraSettings& camera, const FilmSettings& film, int frames,
-                long steps, const std::filesystem::path& out)
-      : render_(render), camera_settings_(camera), film_(film), frames_(frames), out_(out),
+                long steps, const std::filesystem::path& out, FrameSink* sink)
+      : render_(render), camera_settings_(camera), film_(film), frames_(frames), out_(out), sink_(sink),
         strip_indices_(filmstrip_indices(frames, film.filmstrip_frames)),
         trail_stride_((steps + kMaxTrailPoints - 1) / kMaxTrailPoints) {
     if (film.trail) trail_.reserve(static_cast<std::size_t>(steps / trail_stride_ + 2));
-    if (film.video) {
+    if (sink_) sink_->begin(frames);
+    if (out.empty()) {
+      summary_.video_skipped = "no output folder";
+    } else if (film.video) {
       if (const auto ffmpeg = find_ffmpeg())
         video_ = std::make_unique<VideoWriter>(*ffmpeg, out / "video.mp4", render.width, render.height, film.fps);
       else
@@ -61,7 +64,7 @@ class FrameRecorder : public StepObserver {
     } else {
       summary_.video_skipped = "disabled (--no-video)";
     }
-    if (film.frames_every > 0) create_output_folder(out / "frames");
+    if (!out.empty() && film.frames_every > 0) create_output_folder(out / "frames");
   }
 
   void on_step(const mjModel* model, const mjData* data, double time) override {
@@ -97,7 +100,7 @@ class FrameRecorder : public StepObserver {
       summary_.video_encoder = video_->encoder();
       video_.reset();
     }
-    if (!strip_.empty()) {
+    if (!out_.empty() && !strip_.empty()) {
       summary_.filmstrip = out_ / "filmstrip.png";
       write_png(*summary_.filmstrip, side_by_side(strip_, 4, 255));
     }
@@ -131,6 +134,8 @@ class FrameRecorder : public StepObserver {
   }
 
   void emit(int index) {
+    if (sink_) sink_->frame(index, frame_);
+    if (out_.empty()) return;
     if (film_.frames_every > 0 && index % film_.frames_every == 0) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05d.png", index);
@@ -148,6 +153,7 @@ class FrameRecorder : public StepObserver {
   FilmSettings film_;
   int frames_;
   std::filesystem::path out_;
+  FrameSink* sink_;
   std::vector<int> strip_indices_;
   std::unique_ptr<OffscreenRenderer> renderer_;
   std::unique_ptr<VideoWriter> video_;
@@ -170,12 +176,12 @@ class FrameRecorder : public StepObserver {
 
 FilmSummary render_episode(const TaskModel& model, std::span<const double> params, std::uint64_t seed, int trial,
                            const RenderSettings& render, const CameraSettings& camera, const FilmSettings& film,
-                           const std::filesystem::path& out) {
+                           const std::filesystem::path& out, FrameSink* sink) {
   if (!(film.fps > 0.0 && film.fps <= 240.0)) throw Error("render: --fps must be in (0, 240]");
   if (!(film.speed > 0.0)) throw Error("render: --speed must be positive");
   if (film.duration < 0.0) throw Error("render: --duration must be >= 0");
   if (film.frames_every < 0) throw Error("render: --frames-every must be >= 0");
-  create_output_folder(out);
+  if (!out.empty()) create_output_folder(out);
 
   const auto episode = model.start_episode();
   TimeSpan span;
@@ -186,7 +192,7 @@ FilmSummary render_episode(const TaskModel& model, std::span<const double> param
   const double interval = film.speed / film.fps;
   const int frames = static_cast<int>(std::floor(length / interval + 1e-6)) + 1;
 
-  FrameRecorder recorder(render, camera, film, frames, span.steps(), out);
+  FrameRecorder recorder(render, camera, film, frames, span.steps(), out, sink);
   Rng rng(seed);
   episode->play(params, rng, trial, recorder);
   return recorder.finish();

@@ -35,6 +35,8 @@ TraceTable walk_table(const WalkTrace& walk) {
   for (std::size_t leg = 0; leg < g.legs.size(); ++leg) add("angle_" + g.legs[leg], per_step(g.leg_angle, leg));
   for (std::size_t leg = 0; leg < g.legs.size(); ++leg) add("foot_down_" + g.legs[leg], per_step(g.foot_down, leg));
   for (std::size_t n = 0; n < walk.neuron_names.size(); ++n) add("out_" + walk.neuron_names[n], per_step(walk.outputs, n));
+  for (std::size_t n = 0; n < walk.neuron_names.size(); ++n) add("state_" + walk.neuron_names[n], per_step(walk.states, n));
+  for (std::size_t n = 0; n < walk.neuron_names.size(); ++n) add("input_" + walk.neuron_names[n], per_step(walk.inputs, n));
   return table;
 }
 

@@ -46,3 +46,16 @@ def test_a_walk_is_its_replay_trace(walker_run, tmp_path):
         played = evodyn.play(genome, trial=trial, seed=5)
         assert_same_columns(played, pd.read_csv(tmp_path / f"trace_{trial}.csv", float_precision="round_trip"))
     assert {"angle_L1", "foot_down_R3", "body_velocity"} <= set(played)
+
+
+def test_a_walk_shows_each_neurons_input_state_and_output(walker_run):
+    genome = evodyn.Genome.load(walker_run / "best.json")
+    p = genome.parameters
+    walk = evodyn.play(genome, trial=0, seed=5)
+    # A step's input is the sensor weight times the leg angle the step began from (angle_input_scale 1).
+    np.testing.assert_allclose(walk["input_L1.foot"][1:], p["ws[foot]"] * walk["angle_L1"][:-1], rtol=1e-12)
+    # The paper's neuron: output = 1 / (1 + exp(theta - state)).
+    np.testing.assert_allclose(walk["out_R2.forward"],
+                               1 / (1 + np.exp(p["theta[forward]"] - walk["state_R2.forward"])), rtol=1e-12)
+    lesioned = evodyn.play(genome, trial=0, seed=5, lesion=True)
+    assert not lesioned["input_L1.foot"].any()

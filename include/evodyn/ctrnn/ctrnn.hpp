@@ -34,6 +34,7 @@ class Ctrnn {
   void randomize_states(Rng& rng, double lo, double hi);
   double state(int i) const { return y_[i]; }
   double output(int i) const { return out_[i]; }
+  std::span<const double> inputs() const { return input_; }
   std::span<const double> states() const { return y_; }
   std::span<const double> outputs() const { return out_; }
 

@@ -31,6 +31,9 @@ GaSettings ga_settings(const Config& config);
 Encoding make_encoding(const Config& config, const std::vector<ParamSpec>& parameters);
 // Loads the model of the task the config names (compiling its MJCF, if it has one).
 TaskModelPtr load_task_model(const Config& config, TaskCatalog catalog);
+// Sets task.sensors = off (a lesioned replay or film); `option` names what asked for it in the
+// Error thrown when the task has no such key.
+void switch_sensors_off(Config& config, const std::string& option);
 // The files the config names, whose digest is the model's fingerprint, for messages:
 // "task.model = mjcf/insect.xml", or "the task's files" when it names none.
 std::string files_read_text(const Config& config);

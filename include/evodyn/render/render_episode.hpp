@@ -11,6 +11,7 @@
 
 #include "evodyn/eval/task.hpp"
 #include "evodyn/render/camera.hpp"
+#include "evodyn/render/image.hpp"
 #include "evodyn/render/offscreen_renderer.hpp"
 
 namespace evodyn {
@@ -36,11 +37,21 @@ struct FilmSummary {
   std::optional<std::filesystem::path> filmstrip;
 };
 
+// Receives every video frame as it is drawn (front ends that show frames rather than files).
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  // Before the first frame: how many frames the film has.
+  virtual void begin(int frames) = 0;
+  virtual void frame(int index, const RgbImage& image) = 0;
+};
+
 // Plays `trial` twice with the same seed: once unrendered to learn its length
 // (so the filmstrip can be spaced evenly), once filmed. Writes into `out`:
-// frames/frame_00000.png..., video.mp4, filmstrip.png.
+// frames/frame_00000.png..., video.mp4, filmstrip.png; an empty `out` writes no file (the
+// frames then reach only `sink`).
 FilmSummary render_episode(const TaskModel& model, std::span<const double> params, std::uint64_t seed, int trial,
                            const RenderSettings& render, const CameraSettings& camera, const FilmSettings& film,
-                           const std::filesystem::path& out);
+                           const std::filesystem::path& out, FrameSink* sink = nullptr);
 
 }  // namespace evodyn

@@ -1,4 +1,5 @@
-// One walk sampled every step: the gait trace the analysis reads, plus every neuron's output.
+// One walk sampled every step: the gait trace the analysis reads, plus every neuron's input,
+// state and output.
 #include <algorithm>
 
 #include "evodyn/tasks/walker/trace.hpp"
@@ -42,6 +43,8 @@ WalkTrace trace_walk(const WalkerModel& model, std::span<const double> params, R
     }
     rec.gait.foot_down.push_back(std::move(down));
     rec.gait.leg_angle.push_back(std::move(angle));
+    rec.inputs.emplace_back(net.inputs().begin(), net.inputs().end());
+    rec.states.emplace_back(net.states().begin(), net.states().end());
     rec.outputs.emplace_back(net.outputs().begin(), net.outputs().end());
     rec.gait.stable.push_back(body.walked_supported());
   });

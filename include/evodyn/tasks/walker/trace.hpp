@@ -22,10 +22,12 @@ struct GaitTrace {
   std::vector<std::uint8_t> stable;
 };
 
-// One walk, sampled every step, for gait analysis and figures.
+// One walk, sampled every step, for gait analysis, figures and replays.
 struct WalkTrace {
   GaitTrace gait;                                 // stability included
   std::vector<std::string> neuron_names;          // "L1.foot", ...
+  std::vector<std::vector<double>> inputs;        // [sample][neuron]: the weighted leg-angle reading it got
+  std::vector<std::vector<double>> states;        // [sample][neuron]
   std::vector<std::vector<double>> outputs;       // [sample][neuron]
   bool sensors = true;
   double distance = 0.0;
