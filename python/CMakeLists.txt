@@ -21,4 +21,16 @@ if(EVODYN_BUILD_TESTS)
   set_tests_properties(python_bindings PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;EVODYN_BINARY=$<TARGET_FILE:evodyn>;EVODYN_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
     TIMEOUT 300)
+  # examples/notebook.ipynb, executed headless as a user would run it; a failing cell fails the test.
+  find_program(EVODYN_JUPYTER jupyter)
+  if(EVODYN_JUPYTER)
+    add_test(NAME python_notebook
+             COMMAND ${EVODYN_JUPYTER} nbconvert --to notebook --execute ${CMAKE_SOURCE_DIR}/examples/notebook.ipynb
+                     --output-dir ${CMAKE_BINARY_DIR}/notebook --ExecutePreprocessor.timeout=300)
+    set_tests_properties(python_notebook PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;EVODYN_SOURCE_DIR=${CMAKE_SOURCE_DIR};PYDEVD_DISABLE_FILE_VALIDATION=1"
+      TIMEOUT 600)
+  else()
+    message(WARNING "jupyter not found (Debian jupyter-nbconvert, python3-ipykernel): examples/notebook.ipynb is not tested")
+  endif()
 endif()
