@@ -13,7 +13,10 @@ bash scripts/install-deps.sh
 # Without MPI: Open MPI's own allocations at MPI_Init and MPI_Finalize read as leaks, and its
 # uninstrumented progress engine as races; the release suite runs the MPI tests. Without the
 # Python module: an uninstrumented interpreter cannot load a sanitized one.
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEVODYN_SANITIZE="$mode" -DEVODYN_BUILD_BENCH=OFF -DEVODYN_MPI=OFF -DEVODYN_PYTHON=OFF
+# -O1 -g1: half the compile time of RelWithDebInfo's -O2 -g under instrumentation (the build, not
+# the tests, is most of a sanitizer stage), with the line tables a report's stack needs.
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DEVODYN_SANITIZE="$mode" -DEVODYN_BUILD_BENCH=OFF -DEVODYN_MPI=OFF -DEVODYN_PYTHON=OFF
 cmake --build "$build" -j"$(nproc)"
 # Suppressions (third-party noise only, each with the reason) live in .ci/<sanitizer>.supp.
 suppress() { [ -f ".ci/$1.supp" ] && echo ":suppressions=$PWD/.ci/$1.supp" || true; }
