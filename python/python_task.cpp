@@ -138,6 +138,10 @@ void bind_python_task(py::module_& m) {
         for (const auto& kind : shipped_task_kinds())
           if (kind.name == name) throw py::value_error("'" + name + "' is a shipped task; choose another name");
         if (!std::isfinite(worst_error)) throw py::value_error("worst_error must be finite");
+        // pybind11 looks numpy's C API up in a function-local static on first use. Were that first
+        // use an evaluation, a second worker holding the GIL would wait on the static's guard while
+        // the first, importing numpy, waits for the GIL: a deadlock. Look it up here, once.
+        py::array_t<double> warm_numpy_api(0);
         auto definition = std::make_shared<const Definition>(
             Definition{name, specs_of(parameters), error, worst_error, seeded});
         auto& kinds = registered();

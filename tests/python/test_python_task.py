@@ -1,5 +1,7 @@
 """evodyn.register_task: a task written in Python, evolved by the same GA as a shipped one."""
 import signal
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -104,3 +106,16 @@ def test_ctrl_c_inside_the_function_stops_after_the_generation(tmp_path):
     whole = evodyn.Evolution(config, out=tmp_path / "whole", threads=1)
     whole.run()
     assert resumed.log.drop(columns="seconds").equals(whole.log.drop(columns="seconds"))
+
+
+def test_a_fresh_process_evolves_on_two_threads_without_deadlock(tmp_path):
+    # The first evaluations of a new process reach numpy's C API from two workers at once.
+    script = (
+        "import evodyn\n"
+        "evodyn.register_task('s', ['x1', 'x2'], lambda x: float((x * x).sum()), worst_error=60.0)\n"
+        "c = evodyn.Config.defaults('s', {'ga.population_size': 40, 'ga.total_trials': 80})\n"
+        f"evodyn.Evolution(c, out=r'{tmp_path}' + '/run' + __import__('sys').argv[1], threads=2).run()\n"
+    )
+    for k in range(3):
+        done = subprocess.run([sys.executable, "-c", script, str(k)], capture_output=True, text=True, timeout=60)
+        assert done.returncode == 0, done.stderr
