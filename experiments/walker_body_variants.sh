@@ -77,18 +77,27 @@ done
 OUT="$OUT" SEEDS="$SEEDS" VARIANTS="$VARIANTS" python3 - <<'PY' | tee "$OUT/table.md"
 import json, os
 out = os.environ["OUT"]
+seeds = os.environ["SEEDS"].split()
 print("| body | seed | stable tripods | tripods | all legs in phase | without a fall | speed (min-max) | seed a stable tripod |")
 print("|---|---|---|---|---|---|---|---|")
+found = {}
 for variant in os.environ["VARIANTS"].split():
-    found = 0
-    seeds = os.environ["SEEDS"].split()
+    found[variant] = 0
     for seed in seeds:
         with open(f"{out}/{variant}-seed{seed}/gait.json") as f:
             w = json.load(f)["walks"]
         stable = w["stable_tripod"] * 2 >= w["count"]
-        found += stable
+        found[variant] += stable
         s = w["speed"]
         print(f"| {variant} | {seed} | {w['stable_tripod']} | {w['tripod']} | {w['in_phase']} | {w['without_falls']} | "
               f"{s['mean']:.2f} ({s['min']:.2f}-{s['max']:.2f}) | {'yes' if stable else 'no'} |")
-    print(f"| {variant} | all | | | | | | {found} of {len(seeds)} |")
+    print(f"| {variant} | all | | | | | | {found[variant]} of {len(seeds)} |")
+# The rule, fixed before the runs (docs/ACCEPTANCE.md): a variant removes the cause when at least
+# 3 of 4 seeds are stable tripods while the shipped body has at most 1.
+if "shipped" in found and len(seeds) == 4:
+    print()
+    for variant, n in found.items():
+        if variant != "shipped":
+            verdict = "removes the cause" if n >= 3 and found["shipped"] <= 1 else "does not remove the cause"
+            print(f"- {variant}: {n} of 4 against shipped {found['shipped']} of 4: {verdict}")
 PY
