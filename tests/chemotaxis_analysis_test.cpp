@@ -7,6 +7,7 @@
 
 #include "evodyn/analysis/chemotaxis_behavior.hpp"
 #include "support/experiments.hpp"
+#include "support/synthetic_paths.hpp"
 
 namespace evodyn {
 namespace {
@@ -74,37 +75,9 @@ TEST(ChemotaxisClamp, FindsThePeriodOfAnOscillatingNetwork) {
   EXPECT_GT(half, 0.3);
 }
 
-// A synthetic trace from positions; heading follows the direction of motion.
-ChemotaxisTrace path_trace(const std::vector<double>& x, const std::vector<double>& y) {
-  ChemotaxisTrace t;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    t.time.push_back(0.1 * static_cast<double>(i + 1));
-    t.x.push_back(x[i]);
-    t.y.push_back(y[i]);
-    t.distance.push_back(std::hypot(x[i], y[i]));
-    t.heading.push_back(0.0);
-    t.turn_rate.push_back(0.0);
-  }
-  return t;
-}
-
-ChemotaxisTrace circle_trace(double cx, double cy, double radius, double speed, int steps) {
-  std::vector<double> x, y;
-  for (int i = 0; i < steps; ++i) {
-    const double a = speed * 0.1 * i / radius;
-    x.push_back(cx + radius * std::cos(a));
-    y.push_back(cy + radius * std::sin(a));
-  }
-  return path_trace(x, y);
-}
-
-ChemotaxisArena test_arena() {
-  ChemotaxisArena a;
-  a.half_width = 217.5;
-  a.body_radius = 5;
-  a.patch_radius = 10;
-  return a;
-}
+using testing::circle_trace;
+using testing::path_trace;
+using testing::test_arena;
 
 TEST(ChemotaxisBehavior, ClassifiesTheFourNearPatchBehaviours) {
   const BehaviorCriteria c;
