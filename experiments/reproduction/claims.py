@@ -1,5 +1,6 @@
 """A claim of the paper: its words, the rule that decides it, and what the runs measured."""
 from dataclasses import dataclass, field
+from math import comb
 
 REPRODUCED, PARTLY, NOT, NOT_RUN = "reproduced", "partly", "not reproduced", "not run"
 
@@ -30,6 +31,48 @@ class Claim:
 
 def decide(all_hold, some_hold):
     return REPRODUCED if all_hold else PARTLY if some_hold else NOT
+
+
+# A count of successes out of n runs against the paper's count: both are read as draws of one
+# success rate, compared by Fisher's exact test (two-sided), so 5 of 5 is consistent with the
+# paper's "four of five" and 5 of 11 is not with "all 11".
+COUNT_ALPHA = 0.05
+
+
+def fisher_exact_p(k1, n1, k2, n2):
+    """Two-sided p-value of Fisher's exact test for k1 successes of n1 against k2 of n2."""
+    total, successes = n1 + n2, k1 + k2
+
+    def table_probability(a):  # a successes in the first sample, the margins fixed
+        return comb(n1, a) * comb(n2, successes - a) / comb(total, successes)
+
+    observed = table_probability(k1)
+    tables = range(max(0, successes - n2), min(n1, successes) + 1)
+    return min(1.0, sum(p for p in map(table_probability, tables) if p <= observed * (1 + 1e-9)))
+
+
+def count_verdict(k, n, paper_k, paper_n):
+    """(verdict, p): reproduced when k of n is consistent with the paper's count and some run
+    succeeded (none of three is consistent with two of three, but reproduces nothing); partly when
+    some run succeeded; otherwise not."""
+    p = fisher_exact_p(k, n, paper_k, paper_n)
+    if k == 0 and paper_k > 0:
+        return NOT, p
+    return (REPRODUCED if p >= COUNT_ALPHA else PARTLY), p
+
+
+def count_rule(paper_k, paper_n, earlier):
+    return (f"Reproduced if our count is consistent with the paper's {paper_k} of {paper_n} by Fisher's exact test "
+            f"(two-sided p >= {COUNT_ALPHA:g}, both counts read as draws of one success rate) and at least one run "
+            f"succeeds; partly if it is not consistent but at least one run succeeds; otherwise not. (Rule since issue 19, chosen after the runs it judges "
+            f"were seen; the earlier rule, reported beside it: {earlier})")
+
+
+def count_lines(k, n, paper_k, paper_n, earlier_verdict):
+    verdict, p = count_verdict(k, n, paper_k, paper_n)
+    return verdict, ["", f"{k} of {n} against the paper's {paper_k} of {paper_n}: Fisher's exact p = {p:.3g}, "
+                         f"{'consistent' if p >= COUNT_ALPHA else 'not consistent'}. The earlier rule's verdict: "
+                         f"{earlier_verdict}."]
 
 
 def number(value):

@@ -3,7 +3,7 @@ import math
 import statistics
 
 from . import figures, measures
-from .claims import Claim, Finding, PARTLY, REPRODUCED, NOT, best_table, decide, number, table
+from .claims import Claim, Finding, PARTLY, REPRODUCED, NOT, best_table, count_lines, count_rule, decide, number, table
 
 SECTION = "5 Locomotion"
 LEGS = {"reflexive": "leg_reflexive", "CPG": "leg_cpg", "mixed": "leg_mixed"}
@@ -101,9 +101,10 @@ def cpg_success(study):
     runs = study.runs(LEGS["CPG"])
     walks = [walk(study, r) for r in runs]
     succeeded = sum(rhythmic(w) for w in walks)
-    verdict = REPRODUCED if abs(succeeded - 0.8 * len(runs)) <= 0.5 else PARTLY if succeeded else NOT
+    earlier = REPRODUCED if abs(succeeded - 0.8 * len(runs)) <= 0.5 else PARTLY if succeeded else NOT
+    verdict, judged = count_lines(succeeded, len(runs), 4, 5, earlier)
     numbers = table(WALK_HEADER, [walk_row(r.name, w) for r, w in zip(runs, walks)])
-    numbers += ["", f"{succeeded} of {len(runs)} CPG runs step rhythmically without a sensor."]
+    numbers += ["", f"{succeeded} of {len(runs)} CPG runs step rhythmically without a sensor."] + judged
     why = f"{succeeded} of {len(runs)} CPGs evolved (the paper: 4 of 5)"
     return Finding(verdict, why + ".", numbers, ["fig11_leg_controllers.png"])
 
@@ -133,9 +134,10 @@ def mixed_leg(study):
                  [figures.velocity_panel(f"Mixed leg controller {mixed.name}",
                                          [("with sensor", intact), ("sensor removed", lesioned)])],
                  width=720, row_height=260)
-    verdict = decide(all(b and s for b, s in zip(both, slower)), any(both))
+    held = sum(b and s for b, s in zip(both, slower))
+    verdict, judged = count_lines(held, len(both), 5, 5, decide(held == len(both), any(both)))
     why = f"{sum(both)} of {len(both)} mixed legs step both ways; {sum(slower)} go less far without the sensor"
-    return Finding(verdict, why + ".", table(WALK_HEADER, rows), ["fig12_mixed_leg.png"])
+    return Finding(verdict, why + ".", table(WALK_HEADER, rows) + judged, ["fig12_mixed_leg.png"])
 
 
 def tripod(study):
@@ -154,7 +156,9 @@ def tripod(study):
     figures.save(study.figure("fig_walker_gaits.png"), panels, columns=2, width=1000, row_height=220)
     numbers = table(WALK_HEADER, rows) + ["", f"Tripod: the share of {len(GAIT_SEEDS)} random starts whose "
                                               "phases are within 0.1 cycle of the best-fitting tripod pattern (`evodyn analyze gait`)."]
-    verdict = decide(all(tripods), sum(tripods) >= len(tripods) / 2)
+    verdict, judged = count_lines(sum(tripods), len(tripods), 11, 11,
+                                  decide(all(tripods), sum(tripods) >= len(tripods) / 2))
+    numbers += judged
     why = (f"{sum(tripods)} of {len(tripods)} walkers evolved from scratch walk in a tripod gait; "
            f"{len(pronks)} of the other {len(tripods) - sum(tripods)} pronk, every leg swinging at once and falling "
            "in each swing")
@@ -240,8 +244,9 @@ CLAIMS = [
     Claim("Four of five central pattern generators evolve (Fig. 11B)", SECTION,
           "In four of five experiments, central pattern generators (CPGs) were successfully evolved.",
           f"A CPG succeeded if it steps rhythmically (at least {RHYTHMIC_ONSETS} swing onsets after the transient, "
-          "mean over starts). Reproduced if the number of successes rounds to 4/5 of the runs (within half a run); "
-          "partly if any succeeds; otherwise not.", (LEGS["CPG"],), cpg_success),
+          "mean over starts). " + count_rule(4, 5, "reproduced if the number of successes rounds to 4/5 of the runs "
+                                                "(within half a run); partly if any succeeds; otherwise not."),
+          (LEGS["CPG"],), cpg_success),
     Claim("CPGs perform consistently worse than reflexive controllers", SECTION,
           "For this reason, the average performance of CPG leg controllers is consistently worse than the "
           "performance of those leg controllers that utilize sensory feedback.",
@@ -250,14 +255,17 @@ CLAIMS = [
     Claim("A mixed leg controller steps with and without its sensor, less efficiently without (Fig. 12)", SECTION,
           "a mixed controller performs very well with its sensor intact but is also capable of rhythmically "
           "stepping when the sensor is removed, though not as efficiently.",
-          "Reproduced if every mixed leg steps rhythmically with and without its sensor and goes less far without; "
-          "partly if some mixed leg steps both ways; otherwise not.", (LEGS["mixed"],), mixed_leg),
+          "A mixed leg holds the claim if it steps rhythmically with and without its sensor and goes less far "
+          "without (the paper evolved five). " +
+          count_rule(5, 5, "reproduced if every mixed leg holds it; partly if some mixed leg steps both ways; "
+                           "otherwise not."), (LEGS["mixed"],), mixed_leg),
     Claim("All hexapods converge on the tripod gait", SECTION,
           "In all 11 trials, the GA converged on controllers that generated a pattern of leg movements known as the "
           "tripod gait.",
           f"A walker walks in a tripod if most of {len(GAIT_SEEDS)} random starts put every leg within 0.1 cycle "
-          "of the best-fitting tripod pattern. Reproduced if every walker evolved from scratch (with, without and mixed sensors) does; "
-          "partly if at least half do; otherwise not.", tuple(WALKERS.values()), tripod),
+          "of the best-fitting tripod pattern, counted over the walkers evolved from scratch (with, without and "
+          "mixed sensors). " + count_rule(11, 11, "reproduced if every such walker walks in a tripod; partly if at "
+                                                  "least half do; otherwise not."), tuple(WALKERS.values()), tripod),
     Claim("Removing the sensors of a reflexive walker severely degrades it", SECTION,
           "removal of the sensors from a locomotion controller evolved with access to a sensory signal resulted in "
           "severe degradation of performance, and rhythmical stepping was often abolished.",

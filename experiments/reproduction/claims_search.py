@@ -1,6 +1,6 @@
 """Section 4, Figs. 4-8: the GA search against random sampling and single operators."""
 from . import figures, measures
-from .claims import Claim, Finding, PARTLY, REPRODUCED, NOT, best_table, decide, number, table
+from .claims import Claim, Finding, PARTLY, REPRODUCED, NOT, best_table, count_lines, count_rule, decide, number, table
 
 SECTION = "4 An examination of the GA search"
 STANDARD, RANDOM, SELECTION, CROSSOVER = ("chemotaxis_standard", "chemotaxis_random", "chemotaxis_selection",
@@ -123,11 +123,13 @@ def crossover_success(study):
     runs = study.runs(CROSSOVER)
     solved = [r.result["rescored"] <= SOLVED for r in runs]
     count = sum(solved)
-    verdict = REPRODUCED if 0 < count < len(runs) else PARTLY if count == len(runs) else NOT
+    earlier = REPRODUCED if 0 < count < len(runs) else PARTLY if count == len(runs) else NOT
+    verdict, judged = count_lines(count, len(runs), 2, 3, earlier)
     numbers = best_table(runs) + ["", f"{count} of {len(runs)} runs solved the task (re-scored best <= {SOLVED:,})."]
+    numbers += judged
     fig = curve_figure(study, CROSSOVER, "fig7_crossover_only.png", "Crossover only")
-    why = {REPRODUCED: "crossover alone finds solutions in some runs and converges prematurely in others",
-           PARTLY: "every run found a solution, so no premature convergence was seen",
+    why = {REPRODUCED: f"{count} of {len(runs)} crossover-only runs find a solution, consistent with the paper's two of three",
+           PARTLY: f"{count} of {len(runs)} crossover-only runs find a solution, fewer than the paper's two of three allow",
            NOT: "no crossover-only run found a solution"}[verdict]
     return Finding(verdict, why + ".", numbers, [fig])
 
@@ -205,8 +207,9 @@ CLAIMS = [
           "partly if one holds; otherwise not.", (SELECTION, STANDARD), selection_only),
     Claim("Crossover only: two of three runs succeed", SECTION,
           "Two of three runs evolved solutions, whereas the third prematurely converged to a nonsolution (Figure 7).",
-          f"A run succeeds if its re-scored best is at most {SOLVED:,}. Reproduced if some but not all runs succeed; "
-          "partly if all do; not if none does.", (CROSSOVER,), crossover_success),
+          f"A run succeeds if its re-scored best is at most {SOLVED:,}. " +
+          count_rule(2, 3, "reproduced if some but not all runs succeed; partly if all do; not if none does."),
+          (CROSSOVER,), crossover_success),
     Claim("Crossover only is the most similar to the standard GA", SECTION,
           "Of all the experiments described in this section, these are the most similar to the average population "
           "performance and best individual performance curves exhibited by the standard GA",
