@@ -17,8 +17,10 @@ RANDOM_BEST = (700, 2_000)
 RESEMBLES = 0.3         # decades of RMS difference between two mean-error curves
 
 
-def mean_curve(study, experiment):
-    return measures.mean_curve([measures.column(r.log, "mean") for r in study.runs(experiment)])
+def mean_curve(study, experiment, key="mean"):
+    """The geometric mean over an experiment's runs of a log column per generation: the population
+    average ("mean") or the best so far ("best_ever")."""
+    return measures.mean_curve([measures.column(r.log, key) for r in study.runs(experiment)])
 
 
 def curve_figure(study, experiment, name, title):
@@ -151,21 +153,39 @@ def crossover_most_similar(study):
 
 
 def mutation_rates(study):
-    curve = {rate: mean_curve(study, e) for rate, e in MUTATIONS.items()}
-    selection, random = mean_curve(study, SELECTION), mean_curve(study, RANDOM)
     d = measures.log_curve_distance
-    low_like_selection = d(curve["0.0002"], selection) < d(curve["0.0002"], random)
-    high_like_random = d(curve["0.08"], random) < d(curve["0.08"], selection)
+    # "Behaves like" compares both the population average and the best so far: a search can keep a
+    # random-looking population while its best improves as a good search's does.
+    curves = {key: ({rate: mean_curve(study, e, key) for rate, e in MUTATIONS.items()},
+                    mean_curve(study, SELECTION, key), mean_curve(study, RANDOM, key)) for key in ("mean", "best_ever")}
+
+    def closer(rate, target):
+        return all((d(c[rate], random) < d(c[rate], selection)) == (target == "random")
+                   for c, selection, random in curves.values())
+
+    low_like_selection = closer("0.0002", "selection")
+    high_like_random = closer("0.08", "random")
+    # The metric must tell a good search from random sampling: the searching rate's best-so-far curve
+    # must lie farther from random sampling's than 0.08's does.
+    best, _, random_best = curves["best_ever"]
+    discriminates = d(best["0.008"], random_best) > d(best["0.08"], random_best)
     rescored = {rate: min(r.result["rescored"] for r in study.runs(e)) for rate, e in MUTATIONS.items()}
     middle_effective = rescored["0.008"] <= SOLVED and rescored["0.008"] == min(rescored.values())
-    held = [low_like_selection, high_like_random, middle_effective]
+    held = [low_like_selection, high_like_random and discriminates, middle_effective]
     verdict = REPRODUCED if all(held) else PARTLY if sum(held) >= 2 else NOT
-    rows = [(rate, f"{d(curve[rate], selection):.2f}", f"{d(curve[rate], random):.2f}", number(rescored[rate]))
-            for rate in MUTATIONS]
-    numbers = table(["mutation rate", "distance to selection only", "distance to random sampling",
-                     "best re-scored"], rows)
-    numbers += ["", f"0.0002 closer to selection only: {low_like_selection}; 0.08 closer to random sampling: "
-                    f"{high_like_random}; 0.008 solves (<= {SOLVED:,}) and is best of the three: {middle_effective}."]
+    average, selection_average, random_average = curves["mean"]
+    earlier_held = [d(average["0.0002"], selection_average) < d(average["0.0002"], random_average),
+                    d(average["0.08"], random_average) < d(average["0.08"], selection_average), middle_effective]
+    earlier = REPRODUCED if all(earlier_held) else PARTLY if sum(earlier_held) >= 2 else NOT
+    rows = [(rate, *(f"{d(c[rate], s):.2f} / {d(c[rate], r):.2f}" for c, s, r in curves.values()),
+             number(rescored[rate])) for rate in MUTATIONS]
+    numbers = table(["mutation rate", "average curve: distance to selection only / to random sampling",
+                     "best-so-far curve: distance to selection only / to random sampling", "best re-scored"], rows)
+    numbers += ["", f"0.0002 closer to selection only on both curves: {low_like_selection}; 0.08 closer to random "
+                    f"sampling on both: {high_like_random}; the best-so-far distance tells the searching 0.008 "
+                    f"from random sampling better than 0.08: {discriminates}; 0.008 solves (<= {SOLVED:,}) and is "
+                    f"best of the three: {middle_effective}.",
+                "", f"The earlier rule (average curves only, replaced in issue 19 after these runs were seen): {earlier}."]
     runs = [(f"mu {rate}, seed {r.seed}", r.log) for rate, e in MUTATIONS.items() for r in study.runs(e)]
     figures.fitness_figure(study.figure("fig8_mutation_only.png"), "Mutation only", runs)
     why = f"{sum(held)} of the three statements hold"
@@ -222,8 +242,12 @@ CLAIMS = [
           "search mechanism. Its performance is very similar to that seen using only selection ... using a much "
           "larger mutation rate (0.08) results in behavior that is similar to simple random sampling ... an "
           "intermediate mutation rate (0.008) produces a very effective search.",
-          "Three statements: 0.0002's average curve is closer to selection only's than to random sampling's; "
-          f"0.08's is closer to random sampling's; 0.008's re-scored best is at most {SOLVED:,} and the lowest of "
-          "the three. Reproduced if all three hold; partly if two; otherwise not.",
+          "Three statements, each curve the geometric mean over runs, compared by RMS distance in decades: "
+          "0.0002's average and best-so-far curves are both closer to selection only's than to random "
+          "sampling's; 0.08's are both closer to random sampling's, and 0.008's best-so-far curve lies farther "
+          "from random sampling's than 0.08's does (the distance tells a search from random sampling); 0.008's "
+          f"re-scored best is at most {SOLVED:,} and the lowest of the three. Reproduced if all three hold; partly "
+          "if two; otherwise not. (Best-so-far curves since issue 19, chosen after the runs were seen; the earlier "
+          "rule, average curves only, is reported beside it.)",
           tuple(MUTATIONS.values()) + (SELECTION, RANDOM), mutation_rates),
 ]
