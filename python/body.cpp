@@ -3,7 +3,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "bindings.hpp"
-#include "evodyn/body/insect_generator.hpp"
+#include "evodyn/tasks/walker/varied_insect.hpp"
 #include "evodyn/io/atomic_file.hpp"
 
 namespace evodyn::python {

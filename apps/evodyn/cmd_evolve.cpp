@@ -29,10 +29,11 @@ std::function<void(const RunProgress&)> progress_line() {
   return [terminal](const RunProgress& p) {
     const auto remaining = static_cast<double>(std::max<std::int64_t>(0, p.total_trials - p.stats.trials));
     const double eta = p.session_trials > 0 ? remaining * p.session_seconds / static_cast<double>(p.session_trials) : NAN;
-    std::fprintf(stderr, "%sgen %lld  trials %lld/%lld  best %.6g  mean %.6g  best ever %.6g  ETA %s%s",
+    std::fprintf(stderr, "%sgen %lld  trials %lld/%lld  best %.6g  mean %.6g  best ever %.6g  ETA %s%s%s%s",
                  terminal ? "\r\033[K" : "", static_cast<long long>(p.stats.generation),
                  static_cast<long long>(p.stats.trials), static_cast<long long>(p.total_trials), p.stats.best,
-                 p.stats.mean, p.stats.best_ever, duration_text(eta).c_str(), terminal ? "" : "\n");
+                 p.stats.mean, p.stats.best_ever, duration_text(eta).c_str(), p.task_note.empty() ? "" : "  ",
+                 p.task_note.c_str(), terminal ? "" : "\n");
     std::fflush(stderr);
   };
 }

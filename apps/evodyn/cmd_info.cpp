@@ -65,13 +65,17 @@ Command info_command() {
     }
     std::cout << "task        " << j["task"].get<std::string>() << "\nparameters  " << j["parameters"]
               << "\nbits        " << j["bits"] << "\n";
+    for (const auto& p : j["parameter_list"])
+      if (p.contains("range"))
+        std::cout << "body gene   " << p["name"].get<std::string>() << " in " << p["range"].dump() << ", "
+                  << config.get_int("encoding.bits_per_parameter") << " bits\n";
     if (const std::string f = j["fingerprint"]; !f.empty()) std::cout << "fingerprint " << f << "\n";
     std::cout << "evaluation  "
               << (job().ranks > 1 ? std::to_string(job().ranks) + " MPI ranks"
                   : cluster_supported() ? std::string("one process (under mpirun -n K: K ranks)")
                                         : std::string("one process (this build has no MPI)"))
               << "\n";
-    for (const auto& [group, section] : {std::pair{"ga", "ga"}, {"encoding", "encoding"}, {"task_settings", "task"}, {"run", "run"}})
+    for (const auto& [group, section] : {std::pair{"ga", "ga"}, {"encoding", "encoding"}, {"task_settings", "task"}, {"body", "body"}, {"run", "run"}})
       if (j.contains(group))
         for (const auto& [key, value] : j[group].items())
           std::cout << section << "." << key << " = " << value.dump() << "\n";

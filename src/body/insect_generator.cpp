@@ -1,11 +1,12 @@
 #include "evodyn/body/insect_generator.hpp"
 
+#include "evodyn/body/insect_features.hpp"
+
 #include <tinyxml2.h>
 
 #include <cctype>
 #include <cmath>
 #include <map>
-#include <numbers>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -20,7 +21,6 @@ using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 using tinyxml2::XMLNode;
 
-constexpr int kMaxLegsPerSide = 5;
 constexpr char kSides[] = {'L', 'R'};
 
 std::string label_of(char side, int segment) { return std::string(1, side) + std::to_string(segment); }
@@ -164,18 +164,21 @@ class Generator {
         if (!body) break;
         hips_[side].push_back(numbers_of(body, "pos", 3, source_));
       }
-      if (hips_[side].empty())
-        throw Error(source_ + ": no body leg_" + label_of(side, 1) + " (the template of the " +
-                    (side == 'L' ? "left" : "right") + " legs)");
+      if (hips_[side].empty()) hips_.erase(side);
     }
-    if (hips_['L'].size() != hips_['R'].size())
+    if (hips_.empty()) throw Error(source_ + ": no body leg_L1 or leg_R1 (the templates of the left and right legs)");
+    if (hips_.size() == 2 && hips_['L'].size() != hips_['R'].size())
       throw Error(source_ + ": " + std::to_string(hips_['L'].size()) + " left legs but " +
                   std::to_string(hips_['R'].size()) + " right legs");
-    template_legs_per_side_ = static_cast<int>(hips_['L'].size());
+    template_legs_per_side_ = static_cast<int>(hips_.begin()->second.size());
     legs_per_side_ = variation_.legs_per_side.value_or(template_legs_per_side_);
     if (legs_per_side_ > 1 && template_legs_per_side_ == 1 && !variation_.hip_spacing)
       throw Error(source_ + ": the template has one leg per side; give a hip spacing to place " +
                   std::to_string(legs_per_side_));
+    for (const auto& [segment, length] : variation_.segment_leg_length)
+      if (segment > legs_per_side_)
+        throw Error(source_ + ": leg length of segment " + std::to_string(segment) + ": the body has " +
+                    std::to_string(legs_per_side_) + " legs per side");
   }
 
   // Where the hip of `segment` (1 = front) goes. Unvaried bodies keep every hip where the
@@ -230,7 +233,11 @@ class Generator {
     const std::string label = label_of(side, segment);
     if (std::string(leg->Attribute("name") ? leg->Attribute("name") : "") != "leg_" + label) return;
     set_numbers(leg, "pos", hip_position(side, segment));
-    if (variation_.leg_length) set_leg_length(leg, label, *variation_.leg_length);
+    const auto segment_length = variation_.segment_leg_length.find(segment);
+    if (segment_length != variation_.segment_leg_length.end())
+      set_leg_length(leg, label, segment_length->second);
+    else if (variation_.leg_length)
+      set_leg_length(leg, label, *variation_.leg_length);
     if (variation_.hip_range) {
       XMLElement* hip = required(leg, "joint", "hip_" + label);
       hip->SetAttribute("limited", "true");
@@ -266,7 +273,8 @@ class Generator {
   // hip's damping, so acceleration and terminal speed are the gear over each. What an option does
   // not name keeps its physical value under a new gear.
   void set_leg_dynamics() {
-    for (const char side : kSides) {
+    for (const auto& side_hips : hips_) {
+      const char side = side_hips.first;
       for (int segment = 1; segment <= legs_per_side_; ++segment) {
         const std::string label = label_of(side, segment);
         XMLElement* motor = find_named(root_, "motor", "swing_" + label);
@@ -318,6 +326,8 @@ class Generator {
     };
     note("legs per side", variation_.legs_per_side);
     note("leg length", variation_.leg_length);
+    for (const auto& [segment, length] : variation_.segment_leg_length)
+      note(("leg length of segment " + std::to_string(segment)).c_str(), std::optional<double>(length));
     note("hip spacing", variation_.hip_spacing);
     note("hip width", variation_.hip_width);
     note("torso mass", variation_.torso_mass);
@@ -342,34 +352,20 @@ class Generator {
   int legs_per_side_ = 0;
 };
 
-void check_positive(const std::optional<double>& value, const char* option) {
-  if (value && !(*value > 0.0 && std::isfinite(*value)))
-    throw Error(std::string(option) + ": must be a positive number, got " + format_shortest(*value));
-}
-
-void check_non_negative(const std::optional<double>& value, const char* option) {
-  if (value && !(*value >= 0.0 && std::isfinite(*value)))
-    throw Error(std::string(option) + ": must be zero or a positive number, got " + format_shortest(*value));
-}
-
 }  // namespace
 
 void check_variation(const InsectVariation& v) {
   if (v.legs_per_side && (*v.legs_per_side < 1 || *v.legs_per_side > kMaxLegsPerSide))
     throw Error("--legs: legs per side must be in 1.." + std::to_string(kMaxLegsPerSide) + ", got " +
                 std::to_string(*v.legs_per_side));
-  check_positive(v.leg_length, "--leg-length");
-  check_positive(v.hip_spacing, "--hip-spacing");
-  check_positive(v.hip_width, "--hip-width");
-  check_positive(v.torso_mass, "--torso-mass");
-  check_non_negative(v.velocity_decay, "--velocity-decay");
-  check_positive(v.foot_mass, "--foot-mass");
-  check_positive(v.hip_range, "--range");
-  check_positive(v.stance_force, "--stance-force");
-  check_positive(v.swing_acceleration, "--swing-acceleration");
-  check_non_negative(v.swing_speed, "--swing-speed");
-  if (v.hip_range && *v.hip_range > std::numbers::pi / 2)
-    throw Error("--range: the hip limit must be at most pi/2 radians, got " + format_shortest(*v.hip_range));
+  for (const auto& [segment, length] : v.segment_leg_length)
+    if (segment < 1 || segment > kMaxLegsPerSide)
+      throw Error("leg length of segment " + std::to_string(segment) + ": segments are numbered 1.." +
+                  std::to_string(kMaxLegsPerSide) + " from the front");
+  for (const auto& feature : insect_features())
+    if (const auto value = feature.get(v))
+      if (const std::string problem = feature_value_problem(feature, *value); !problem.empty())
+        throw Error(feature.option + ": " + problem);
 }
 
 std::string generate_insect(const std::string& template_xml, const std::string& source,

@@ -276,7 +276,8 @@ const std::vector<double>& Config::get_list(const std::string& key) const {
 nlohmann::json Config::to_json() const {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& spec : schema_.keys())
-    std::visit([&](const auto& v) { j[spec.key] = v; }, values_.at(spec.key));
+    if (!spec.omitted_at_default || values_.at(spec.key) != spec.default_value)
+      std::visit([&](const auto& v) { j[spec.key] = v; }, values_.at(spec.key));
   return j;
 }
 

@@ -63,6 +63,7 @@ std::string config_to_toml(const Config& config) {
   std::vector<std::string> order;
   std::map<std::string, std::string> sections;
   for (const KeySpec& spec : config.schema().keys()) {
+    if (spec.omitted_at_default && value_of(config, spec) == spec.default_value) continue;
     const auto dot = spec.key.find('.');
     const std::string section = spec.key.substr(0, dot);
     if (!sections.count(section)) order.push_back(section);

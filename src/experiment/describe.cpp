@@ -21,7 +21,11 @@ nlohmann::json describe_experiment(const Config& config, TaskCatalog catalog) {
     j[section == "task" ? "task_settings" : section][key.substr(dot + 1)] = value;
   }
   nlohmann::json names = nlohmann::json::array();
-  for (const auto& p : encoding.params()) names.push_back({{"name", p.name}, {"kind", to_string(p.kind)}});
+  for (const auto& p : encoding.params()) {
+    nlohmann::json entry = {{"name", p.name}, {"kind", to_string(p.kind)}};
+    if (p.range) entry["range"] = {p.range->lo, p.range->hi};
+    names.push_back(std::move(entry));
+  }
   j["parameter_list"] = names;
   // A genome saved before a key existed was evolved under the key's legacy value.
   if (!config.legacy_keys().empty()) j["legacy_keys"] = config.legacy_keys();

@@ -11,6 +11,7 @@ const char* to_string(ParamKind kind) {
     case ParamKind::Threshold: return "threshold";
     case ParamKind::Weight: return "weight";
     case ParamKind::InputWeight: return "input_weight";
+    case ParamKind::BodyFeature: return "body_feature";
   }
   return "?";
 }
@@ -21,8 +22,15 @@ const Interval& KindRanges::of(ParamKind kind) const {
     case ParamKind::Threshold: return threshold;
     case ParamKind::Weight: return weight;
     case ParamKind::InputWeight: return input_weight;
+    case ParamKind::BodyFeature: break;
   }
-  return weight;
+  throw Error("a body feature has no range of its kind: it needs its own");
+}
+
+const Interval& KindRanges::of(const ParamSpec& spec) const {
+  if (spec.range) return *spec.range;
+  if (spec.kind == ParamKind::BodyFeature) throw Error("parameter " + spec.name + ": a body feature needs its own range");
+  return of(spec.kind);
 }
 
 Encoding::Encoding(std::vector<ParamSpec> params, int bits_per_param, const KindRanges& ranges, Grid grid)
@@ -30,7 +38,7 @@ Encoding::Encoding(std::vector<ParamSpec> params, int bits_per_param, const Kind
   if (bits_ < 2 || bits_ > 30)
     throw Error("encoding.bits_per_parameter: must be in [2, 30], got " + std::to_string(bits_));
   intervals_.reserve(params_.size());
-  for (const auto& p : params_) intervals_.push_back(ranges.of(p.kind));
+  for (const auto& p : params_) intervals_.push_back(ranges.of(p));
 }
 
 std::uint32_t Encoding::level(std::span<const std::uint8_t> bits, std::size_t p) const {

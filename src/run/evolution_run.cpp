@@ -84,7 +84,8 @@ class EvolutionRun {
       evaluate_generation();
       history_.push_back({ga_.stats(), elapsed()});
       if (options_.progress)
-        options_.progress({ga_.stats(), ga_.settings().total_trials, session_trials_, session_seconds()});
+        options_.progress({ga_.stats(), ga_.settings().total_trials, session_trials_, session_seconds(),
+                           model_->progress_note()});
       write_file_atomically(dir_ / "log.csv", log_csv(history_));
       // Each write is synced to disk; best.json only changes with a new best.
       if (history_.size() == 1 || ga_.stats().best_ever != history_[history_.size() - 2].stats.best_ever)

@@ -6,15 +6,17 @@
 // subtree, the motor, the angle sensor, the foot pin, contact excludes...) is
 // regenerated for each new leg from the template's L1 (left) or R1 (right)
 // element, renamed consistently, so the walker task finds the new legs by name.
+#include <map>
 #include <optional>
 #include <string>
-#include <vector>
 
 namespace evodyn {
 
+inline constexpr int kMaxLegsPerSide = 5;
+
 // Unset fields keep the template's value.
 struct InsectVariation {
-  std::optional<int> legs_per_side;     // 1..5; hips spaced evenly over the template's hip span
+  std::optional<int> legs_per_side;     // 1..kMaxLegsPerSide; hips spaced evenly over the template's hip span
   std::optional<double> leg_length;     // hip to foot
   std::optional<double> hip_spacing;    // fore-aft distance between adjacent segments
   std::optional<double> hip_width;      // lateral distance between the left and right hips
@@ -29,24 +31,16 @@ struct InsectVariation {
                                              // (hip armature = gear / acceleration)
   std::optional<double> swing_speed;         // its terminal angular speed at full command (hip
                                              // damping = gear / speed); 0: undamped, as in Beer's code
+  std::map<int, double> segment_leg_length;  // segment (1 = front) -> its legs' length, over leg_length
 };
 
-// Checks the variation's values; Error names the option at fault.
+// Checks the variation's values (bounds: body/insect_features.hpp); Error names the option at fault.
 void check_variation(const InsectVariation& variation);
 
 // The varied MJCF text. `source` names the template in errors (e.g. a template
-// without leg_L1, or malformed XML).
+// without leg_L1 or leg_R1, or malformed XML). A template may have legs on one side only (the
+// single leg of mjcf/leg.xml); the other side stays without legs.
 std::string generate_insect(const std::string& template_xml, const std::string& source,
                             const InsectVariation& variation);
-
-struct VariedInsect {
-  std::string xml;
-  std::vector<std::string> legs;  // the labels the walker task finds, in body order
-};
-
-// `evodyn body`: the varied insect from the MJCF file `from` (a bare name such as insect.xml
-// is looked up among the shipped files), checked to load in MuJoCo and to read as a walker
-// with legs; `out` names it in errors. Nothing is written.
-VariedInsect make_varied_insect(const std::string& from, const InsectVariation& variation, const std::string& out);
 
 }  // namespace evodyn

@@ -31,6 +31,10 @@ struct KeySpec {
   // Set for keys added after runs were first saved: the behaviour a saved config (best.json,
   // a checkpoint) that does not name the key was made under, so it still means what it meant.
   std::optional<Value> legacy_value = std::nullopt;
+  // Set for keys that declare an optional feature (a body gene): saved (to_json, config.toml) only
+  // when not at the default, so a config without the feature saves as it did before the key existed
+  // and its runs stay comparable with the runs made then.
+  bool omitted_at_default = false;
 };
 
 class Schema {

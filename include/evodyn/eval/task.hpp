@@ -56,6 +56,9 @@ class TaskModel {
   virtual std::string fingerprint() const { return {}; }
   // A fresh episode of this model; it must not outlive the model.
   virtual std::unique_ptr<Episode> start_episode() const = 0;
+  // What the model's episodes did since the last call besides simulating, for a person watching
+  // a run (a walker with body genes: bodies built and reused), or empty. Never part of a result.
+  virtual std::string progress_note() const { return {}; }
 };
 
 using TaskModelPtr = std::shared_ptr<const TaskModel>;

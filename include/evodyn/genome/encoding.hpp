@@ -1,9 +1,10 @@
 #pragma once
 // The map from a bit string to real parameters: each parameter owns a fixed number
 // of Gray-coded bits (most significant first) whose level is mapped linearly onto its
-// interval, on one of two grids. Intervals start at the range of the parameter's kind
-// and are narrowed by Dynamic Parameter Encoding during a run.
+// interval, on one of two grids. Intervals start at the range of the parameter's kind (or its
+// own range, for a feature of the body) and are narrowed by Dynamic Parameter Encoding during a run.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -12,7 +13,8 @@ namespace evodyn {
 
 using Bits = std::vector<std::uint8_t>;  // one 0/1 value per locus
 
-enum class ParamKind { TimeConstant, Threshold, Weight, InputWeight };
+// BodyFeature: a feature of the body evolved with its controller (a body gene); it has its own range.
+enum class ParamKind { TimeConstant, Threshold, Weight, InputWeight, BodyFeature };
 const char* to_string(ParamKind kind);
 
 // Where the 2^n levels of an n-bit parameter sit in its interval [lo, hi].
@@ -23,14 +25,16 @@ const char* to_string(ParamKind kind);
 //              kept so that genomes evolved on it decode as they were evolved).
 enum class Grid { GAucsd, Inclusive };
 
-struct ParamSpec {
-  std::string name;  // e.g. "tau[sensor]", "w[inter->motor]"
-  ParamKind kind;
-};
-
 struct Interval {
   double lo = 0.0;
   double hi = 1.0;
+  bool operator==(const Interval&) const = default;
+};
+
+struct ParamSpec {
+  std::string name;  // e.g. "tau[sensor]", "w[inter->motor]", "body.leg_length"
+  ParamKind kind;
+  std::optional<Interval> range = std::nullopt;  // a body feature's own range; unset: its kind's
 };
 
 // Ranges of each parameter kind (the Appendix's defaults).
@@ -40,6 +44,8 @@ struct KindRanges {
   Interval weight{-16.0, 16.0};
   Interval input_weight{-16.0, 16.0};
   const Interval& of(ParamKind kind) const;
+  // The parameter's own range if it has one, else its kind's; Error for a body feature without one.
+  const Interval& of(const ParamSpec& spec) const;
 };
 
 class Encoding {

@@ -23,6 +23,7 @@ struct RunProgress {
   std::int64_t total_trials;
   std::int64_t session_trials;  // evaluations made since this process started or resumed the run
   double session_seconds;
+  std::string task_note;  // the task model's progress_note() for this generation (this process's workers)
 };
 
 struct RunOptions {

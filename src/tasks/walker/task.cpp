@@ -1,5 +1,6 @@
 #include "evodyn/tasks/walker/task.hpp"
 
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "evodyn/base/read_file.hpp"
@@ -33,6 +34,7 @@ void declare_keys(Schema& s, const char* model, bool coupled) {
   if (coupled)
     s.add({"task.leg_controller", T::String, std::string(),
            "Modular evolution: a 'leg' genome file (best.json) copied to every leg; only the 10 couplings evolve"});
+  BodyGenes::declare_keys(s);
 }
 
 // The evolved parameters of a "leg" genome file, checked against the leg architecture.
@@ -66,6 +68,8 @@ std::vector<ParamSpec> locomotion_parameters(const Config& config, bool coupled)
     const auto coupling = coupling_parameters();
     specs.insert(specs.end(), coupling.begin(), coupling.end());
   }
+  const auto genes = BodyGenes::from_config(config).parameters();
+  specs.insert(specs.end(), genes.begin(), genes.end());
   return specs;
 }
 
@@ -97,14 +101,35 @@ WalkerModel::WalkerModel(const Config& config, bool coupled)
       max_speed_(layout_.max_speed),
       foot_down_threshold_(custom_numeric(model_.get(), "foot_down_threshold", 0.5)) {
   if (!settings_.leg_controller.empty()) fixed_leg_params_ = read_leg_controller(settings_.leg_controller);
+  if (BodyGenes genes = BodyGenes::from_config(config); !genes.empty())
+    bodies_ = std::make_shared<const GenomeBodies>(std::move(genes), settings_.model, layout_, config.source());
+}
+
+std::span<const double> WalkerModel::body_gene_values(std::span<const double> params) const {
+  return params.subspan(controller_parameter_count());
+}
+
+std::string WalkerModel::progress_note() const {
+  if (!bodies_) return {};
+  const BodyBuildCounts now = bodies_->counts();
+  std::lock_guard lock(note_mutex_);
+  const auto built = now.built - noted_.built, reused = now.reused - noted_.reused;
+  const double seconds = now.build_seconds - noted_.build_seconds;
+  noted_ = now;
+  char text[120];
+  std::snprintf(text, sizeof text, "bodies %llu built, %llu cached (%.1f%%), %.3g s building",
+                static_cast<unsigned long long>(built), static_cast<unsigned long long>(reused),
+                built + reused ? 100.0 * static_cast<double>(reused) / static_cast<double>(built + reused) : 0.0,
+                seconds);
+  return text;
 }
 
 std::unique_ptr<Episode> WalkerModel::start_episode() const { return std::make_unique<WalkerEpisode>(*this); }
 
-WalkStart WalkerModel::draw_start(Rng& rng) const {
+WalkStart WalkerModel::draw_start(Rng& rng, const InsectLayout& layout) const {
   WalkStart start;
   const double f = settings_.start_angle_fraction;
-  for (const auto& leg : layout_.legs) start.angles.push_back(rng.uniform(f * leg.angle_min, f * leg.angle_max));
+  for (const auto& leg : layout.legs) start.angles.push_back(rng.uniform(f * leg.angle_min, f * leg.angle_max));
   for (int i = 0; i < neurons(); ++i) start.states.push_back(rng.uniform(settings_.state_range.lo, settings_.state_range.hi));
   return start;
 }
@@ -125,7 +150,10 @@ std::string WalkerModel::fingerprint() const {
   Fingerprint f;
   add_model(f, model_.get());
   f.add(&kBodyRulesRevision, sizeof kBodyRulesRevision);
-  return f.add(fixed_leg_params_).hex();
+  f.add(fixed_leg_params_);
+  // The template is the body above; what the genes vary of it is the declaration.
+  if (bodies_) bodies_->genes().add_to(f);
+  return f.hex();
 }
 
 WalkerEpisode::WalkerEpisode(const WalkerModel& model)
@@ -142,16 +170,24 @@ void WalkerEpisode::configure(std::span<const double> params) {
   if (params.size() != model_.parameters().size())
     throw Error("walker task: got " + std::to_string(params.size()) + " parameters, the architecture needs " +
                 std::to_string(model_.parameters().size()));
+  if (const GenomeBodies* bodies = model_.genome_bodies()) use_body(bodies->body(model_.body_gene_values(params)));
   std::span<const double> coupling;
   if (model_.fixed_leg_params().empty()) {
     std::copy_n(params.begin(), kLegControllerParams, leg_params_.begin());
-    if (model_.coupled()) coupling = params.subspan(kLegControllerParams);
+    if (model_.coupled()) coupling = params.subspan(kLegControllerParams, kCouplingParams);
   } else {
     leg_params_ = model_.fixed_leg_params();
-    coupling = params;
+    coupling = params.first(model_.controller_parameter_count());
   }
   build_locomotion_network(net_, body_.layout(), leg_params_, coupling);
   driver_.set_sensor_weights(sensor_weights(leg_params_));
+}
+
+void WalkerEpisode::use_body(std::shared_ptr<const GenomeBody> body) {
+  if (body == genome_body_) return;
+  // The driver holds body_ by reference: the new body is assigned into the same object.
+  body_ = InsectBody(body->model.get(), body->layout, model_.settings().timestep);
+  genome_body_ = std::move(body);
 }
 
 double WalkerEpisode::evaluate(std::span<const double> params, Rng& rng) {
@@ -160,7 +196,7 @@ double WalkerEpisode::evaluate(std::span<const double> params, Rng& rng) {
   double total = 0.0;
   int runs = 0;
   for (int trial = 0; trial < settings.trials; ++trial) {
-    start_ = model_.draw_start(rng);
+    start_ = model_.draw_start(rng, body_.layout());
     // Mixed: the same start is walked with and without the sensor.
     if (settings.sensors != SensorCondition::Off) {
       total += model_.error_of(run(start_, true, settings.duration), settings.duration);
@@ -179,7 +215,7 @@ void WalkerEpisode::play(std::span<const double> params, Rng& rng, int trial, St
   const WalkerSettings& settings = model_.settings();
   const bool mixed = settings.sensors == SensorCondition::Mixed;
   const int start_index = mixed ? trial / 2 : trial;
-  for (int k = 0; k <= start_index; ++k) start_ = model_.draw_start(rng);
+  for (int k = 0; k <= start_index; ++k) start_ = model_.draw_start(rng, body_.layout());
   const bool sensors = mixed ? trial % 2 == 0 : settings.sensors == SensorCondition::On;
   run(start_, sensors, settings.duration, [&] {
     body_.refresh_kinematics();

@@ -11,8 +11,9 @@ WalkTrace trace_walk(const WalkerModel& model, std::span<const double> params, R
   WalkerEpisode episode(model);
   episode.configure(params);
   if (duration <= 0) duration = model.settings().duration;
-  WalkStart start = model.draw_start(rng);
-  const auto& legs = model.layout().legs;
+  // The genome's body: with body genes, not the model's own.
+  const auto& legs = episode.body().layout().legs;
+  WalkStart start = model.draw_start(rng, episode.body().layout());
   if (!start_fractions.empty()) {
     if (start_fractions.size() != 1 && start_fractions.size() != legs.size())
       throw Error("walk start: expected 1 or " + std::to_string(legs.size()) + " leg-angle fractions, got " +

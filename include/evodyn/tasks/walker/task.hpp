@@ -1,11 +1,13 @@
 #pragma once
 // The locomotion tasks of section 5: "leg" (one leg, 40 parameters) and "walker"
 // (a leg controller on every leg plus couplings: 50 parameters, or 10 when a fixed
-// evolved leg controller is given). Error = mean over trials of
+// evolved leg controller is given), each followed by the experiment's body genes, if it
+// declares any (body/body_genes.hpp): then every genome walks its own body. Error = mean over trials of
 // (distance at the body's maximum speed - distance travelled)^2, from random leg
 // angles and neuron states; the sensor condition decides whether the leg-angle
 // input is on, forced to zero (central pattern generator), or both (mixed).
 #include <cmath>
+#include <mutex>
 #include <span>
 #include <string>
 #include <vector>
@@ -14,6 +16,7 @@
 #include "evodyn/eval/task.hpp"
 #include "evodyn/tasks/walker/body.hpp"
 #include "evodyn/tasks/walker/controller.hpp"
+#include "evodyn/tasks/walker/genome_bodies.hpp"
 
 namespace evodyn {
 
@@ -41,8 +44,9 @@ struct WalkStart {
 };
 
 // What every episode of a locomotion experiment shares: the compiled body (never written: each
-// episode's InsectBody takes a private copy), its leg layout, the settings and a modular
-// walker's fixed leg controller.
+// episode's InsectBody takes a private copy), its leg layout, the settings, a modular
+// walker's fixed leg controller, and with body genes the genomes' bodies. The body and layout
+// it holds are the task's MJCF as it is, the template of the genomes' bodies.
 class WalkerModel final : public TaskModel {
  public:
   // coupled: the "walker" architecture (couplings between legs); else the "leg" one.
@@ -50,8 +54,9 @@ class WalkerModel final : public TaskModel {
 
   const std::vector<ParamSpec>& parameters() const override { return specs_; }
   double worst_error() const override;
-  std::string fingerprint() const override;  // the body and any fixed leg controller
+  std::string fingerprint() const override;  // the body, any fixed leg controller and body genes
   std::unique_ptr<Episode> start_episode() const override;
+  std::string progress_note() const override;  // with body genes: the bodies built and reused
 
   const WalkerSettings& settings() const { return settings_; }
   bool coupled() const { return coupled_; }
@@ -62,8 +67,16 @@ class WalkerModel final : public TaskModel {
   double foot_down_threshold() const { return foot_down_threshold_; }
   // Modular walkers: the evolved leg controller copied to every leg (empty otherwise).
   const std::vector<double>& fixed_leg_params() const { return fixed_leg_params_; }
+  // The parameters of the controller, which come first; the body genes follow.
+  std::size_t controller_parameter_count() const { return specs_.size() - body_gene_count(); }
+  // Null without body genes.
+  const GenomeBodies* genome_bodies() const { return bodies_.get(); }
+  // The body genes' values among a genome's parameters (empty without body genes).
+  std::span<const double> body_gene_values(std::span<const double> params) const;
 
-  WalkStart draw_start(Rng& rng) const;
+  // A start on `layout`, the layout of the body the episode walks.
+  WalkStart draw_start(Rng& rng, const InsectLayout& layout) const;
+  WalkStart draw_start(Rng& rng) const { return draw_start(rng, layout_); }
   double error_of(double distance, double duration) const;
 
  private:
@@ -75,6 +88,11 @@ class WalkerModel final : public TaskModel {
   InsectLayout layout_;
   double max_speed_;
   double foot_down_threshold_;
+  std::shared_ptr<const GenomeBodies> bodies_;
+  mutable std::mutex note_mutex_;
+  mutable BodyBuildCounts noted_;  // the counts when progress_note() last ran
+
+  std::size_t body_gene_count() const { return bodies_ ? bodies_->genes().size() : 0; }
 };
 
 class WalkerEpisode final : public Episode {
@@ -89,7 +107,7 @@ class WalkerEpisode final : public Episode {
   InsectBody& body() { return body_; }
   const Ctrnn& network() const { return net_; }
 
-  // Builds the network from a genome's parameters.
+  // Builds the network from a genome's parameters and, with body genes, puts it in its body.
   void configure(std::span<const double> params);
   // Runs one trial of the configured network; on_step() is called after the start and
   // after every step. Returns the forward distance travelled.
@@ -100,8 +118,11 @@ class WalkerEpisode final : public Episode {
   }
 
  private:
+  void use_body(std::shared_ptr<const GenomeBody> body);
+
   const WalkerModel& model_;
   std::vector<double> leg_params_;
+  std::shared_ptr<const GenomeBody> genome_body_;  // the body body_ copies; null: the model's
   InsectBody body_;
   Ctrnn net_;
   LocomotionDriver driver_;
