@@ -193,6 +193,25 @@ TEST_F(BodyGenerator, EveryElementNamingALegIsCloned) {
   EXPECT_GE(mj_name2id(m.get(), mjOBJ_EXCLUDE, "no_contact_R4"), 0);
 }
 
+TEST_F(BodyGenerator, SegmentLengthsOverrideTheLengthOfEveryLeg) {
+  InsectVariation variation{.leg_length = 12.0};
+  variation.segment_leg_length = {{1, 18.0}};
+  const ModelPtr m = load_model_from_string(generate_insect(shipped_, "insect.xml", variation), "segments.xml");
+  EXPECT_DOUBLE_EQ(body_pos(m.get(), "foot_L1")[1], 18.0);
+  EXPECT_DOUBLE_EQ(body_pos(m.get(), "foot_R1")[1], -18.0);
+  EXPECT_DOUBLE_EQ(body_pos(m.get(), "foot_L2")[1], 12.0);
+  variation.segment_leg_length = {{4, 18.0}};
+  EXPECT_THROW(generate_insect(shipped_, "insect.xml", variation), Error) << "the insect has 3 segments";
+}
+
+// mjcf/leg.xml has its one leg on the right: the left side stays without legs.
+TEST_F(BodyGenerator, ATemplateWithLegsOnOneSideVariesThem) {
+  const std::string leg = read_file(fs::path(EVODYN_SOURCE_DIR) / "mjcf" / "leg.xml");
+  const ModelPtr m = load_model_from_string(generate_insect(leg, "leg.xml", {.leg_length = 12.0}), "leg_12.xml");
+  EXPECT_DOUBLE_EQ(body_pos(m.get(), "foot_R1")[1], -12.0);
+  EXPECT_LT(mj_name2id(m.get(), mjOBJ_BODY, "leg_L1"), 0);
+}
+
 TEST_F(BodyGenerator, BadTemplatesAndOptionsAreOneLineErrors) {
   auto message_of = [&](const std::string& xml, const InsectVariation& v) -> std::string {
     try {

@@ -105,6 +105,18 @@ XMLElement* find_named(XMLElement* root, const char* tag, const std::string& nam
   return nullptr;
 }
 
+// Whether any body below `root` is a leg of `side` (leg_L2, ...), the first or not.
+bool has_legs_on(const XMLElement* root, char side) {
+  for (auto* child = root->FirstChildElement(); child; child = child->NextSiblingElement()) {
+    const char* name = child->Attribute("name");
+    if (std::string(child->Name()) == "body" && name && leg_label_of(name).starts_with(side) &&
+        std::string(name).rfind("leg_", 0) == 0)
+      return true;
+    if (has_legs_on(child, side)) return true;
+  }
+  return false;
+}
+
 std::vector<double> numbers_of(const XMLElement* element, const char* attribute, std::size_t count,
                                const std::string& source) {
   const char* text = element->Attribute(attribute);
@@ -164,7 +176,11 @@ class Generator {
         if (!body) break;
         hips_[side].push_back(numbers_of(body, "pos", 3, source_));
       }
-      if (hips_[side].empty()) hips_.erase(side);
+      if (!hips_[side].empty()) continue;
+      hips_.erase(side);
+      if (has_legs_on(torso_, side))
+        throw Error(source_ + ": no body leg_" + label_of(side, 1) + " (the template of the " +
+                    (side == 'L' ? "left" : "right") + " legs)");
     }
     if (hips_.empty()) throw Error(source_ + ": no body leg_L1 or leg_R1 (the templates of the left and right legs)");
     if (hips_.size() == 2 && hips_['L'].size() != hips_['R'].size())
