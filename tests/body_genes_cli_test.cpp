@@ -69,6 +69,16 @@ TEST_F(BodyGenesCli, BestJsonCarriesTheGenesAndItsBodyIsWrittenAsLoadableMjcf) {
   EXPECT_DOUBLE_EQ(front[0] - middle[0], values[51]);
 }
 
+TEST_F(BodyGenesCli, OneAndTwoThreadsWriteTheSameRun) {
+  const std::string genes = config(std::string(testing::kWalkerBodyGenes) + kBudget).string();
+  for (const char* threads : {"1", "2"}) {
+    const auto o = run({"evolve", "--config", genes, "--threads", threads, "--out", (root_ / threads).string(), "--quiet"});
+    ASSERT_EQ(o.status, 0) << o.err;
+  }
+  for (const char* file : {"best.json", "structures.json", "dpe.log"})
+    EXPECT_EQ(read_file(root_ / "1" / file), read_file(root_ / "2" / file)) << file;
+}
+
 // Each command's numbers follow the genome's genes: the same controller on other genes (a copy of
 // best.json with a longer leg and a wider hip range) replays, scores and analyses otherwise.
 TEST_F(BodyGenesCli, ReplayScoreAndAnalyzePlayTheGenomeOnItsBody) {

@@ -31,6 +31,9 @@ TEST(GenomeBodyCache, ACachedBodyScoresAsAFreshCompilation) {
   EXPECT_EQ(episode.evaluate(a, again), error_a);  // ... and back, from the cache
   EXPECT_EQ(model.genome_bodies()->counts().built, 2u);
   EXPECT_EQ(model.genome_bodies()->counts().reused, 1u);
+  // The run's progress line: what happened since the last line.
+  EXPECT_EQ(model.progress_note().rfind("bodies 2 built, 1 cached (33.3%), ", 0), 0u);
+  EXPECT_EQ(model.progress_note().rfind("bodies 0 built, 0 cached (0.0%), ", 0), 0u);
   EXPECT_EQ(error_on_fresh_model(config, a, 5), error_a);
   EXPECT_EQ(error_on_fresh_model(config, b, 5), error_b);
 }

@@ -16,6 +16,11 @@ namespace {
 std::atomic<std::size_t> warnings{0};
 std::atomic<std::size_t> compilations{0};
 
+// MuJoCo 2.2's XML compiler keeps its state in globals and swaps the process's error handlers
+// while it runs, so two compilations at once (genomes' bodies built by several workers) would
+// race: compilations take turns.
+std::mutex compiler_turn;
+
 void throw_on_error(const char* message) { throw Error(std::string("MuJoCo: ") + message); }
 void count_warning(const char*) { warnings.fetch_add(1, std::memory_order_relaxed); }
 
@@ -50,6 +55,7 @@ ModelPtr load_model(const std::string& path) {
   mjModel* m = nullptr;
   compilations.fetch_add(1, std::memory_order_relaxed);
   try {
+    const std::lock_guard turn(compiler_turn);
     m = mj_loadXML(resolved.c_str(), nullptr, error, sizeof error);
   } catch (const Error& e) {
     throw Error(path + ": " + e.what());
@@ -71,6 +77,7 @@ ModelPtr load_model_from_string(const std::string& xml, const std::string& name,
   mjModel* m = nullptr;
   compilations.fetch_add(1, std::memory_order_relaxed);
   try {
+    const std::lock_guard turn(compiler_turn);
     m = mj_loadXML(file.c_str(), vfs.get(), error, sizeof error);
   } catch (const Error& e) {
     mj_deleteVFS(vfs.get());

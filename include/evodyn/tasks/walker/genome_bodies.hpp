@@ -56,7 +56,7 @@ class GenomeBodies {
   std::string model_path_;
   std::filesystem::path template_file_;
   std::string template_xml_;
-  // Kept for a few generations of a large population: a body is a few hundred kB.
+  // Bodies of a few generations of a large population: a compiled insect is about 23 kB.
   static constexpr std::size_t kCachedBodies = 1024;
   mutable ComputedCache<std::vector<double>, GenomeBody> cache_{kCachedBodies};
   mutable std::atomic<std::uint64_t> build_nanoseconds_{0};
