@@ -2,6 +2,8 @@
 #include "evodyn/run/evolution_run.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <unistd.h>
 
 #include <fstream>
@@ -50,6 +52,7 @@ class EvolutionRunTest : public ::testing::Test {
     EXPECT_EQ(read_file(a / "best.json"), read_file(b / "best.json"));
     EXPECT_EQ(read_file(a / "structures.json"), read_file(b / "structures.json"));
     EXPECT_EQ(read_file(a / "dpe.log"), read_file(b / "dpe.log"));
+    EXPECT_EQ(read_file(a / "lineage.csv"), read_file(b / "lineage.csv"));
     EXPECT_EQ(read_file(a / "config.toml"), read_file(b / "config.toml"));
     EXPECT_EQ(log_without_seconds(a), log_without_seconds(b));
   }
@@ -60,13 +63,45 @@ class EvolutionRunTest : public ::testing::Test {
   RunOptions threaded_{2};
 };
 
+std::vector<std::vector<std::string>> csv_rows(const fs::path& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(read_file(path));
+  for (std::string line; std::getline(in, line);) {
+    rows.emplace_back();
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) rows.back().push_back(cell);
+  }
+  return rows;
+}
+
+TEST_F(EvolutionRunTest, TheLineageHoldsEachGenerationsBestDecodedAsItWasEvaluated) {
+  start_run(small_experiment(), root_ / "run", testing::test_tasks(), serial_);
+  const auto lineage = csv_rows(root_ / "run" / "lineage.csv");
+  const auto log = csv_rows(root_ / "run" / "log.csv");
+  ASSERT_EQ(lineage.size(), 26u) << "a header and 25 generations";
+  EXPECT_EQ(lineage[0][0], "generation");
+  EXPECT_EQ(lineage[0][1], "error");
+  const std::size_t params = lineage[0].size() - 2;
+  ASSERT_GT(params, 0u);
+  for (std::size_t g = 1; g < lineage.size(); ++g) {
+    ASSERT_EQ(lineage[g].size(), params + 2);
+    EXPECT_EQ(lineage[g][0], std::to_string(g - 1));
+    EXPECT_EQ(lineage[g][1], log[g][3]) << "the generation's best, as log.csv's best column";
+    // The noisy sphere adds [0, 0.5) to the noiseless error of the parameters it was given.
+    double noiseless = 0;
+    for (std::size_t p = 0; p < params; ++p) noiseless += std::pow(std::stod(lineage[g][2 + p]) - 3, 2);
+    EXPECT_GE(std::stod(lineage[g][1]), noiseless - 1e-9) << "generation " << g - 1;
+    EXPECT_LT(std::stod(lineage[g][1]), noiseless + 0.5) << "generation " << g - 1;
+  }
+}
+
 TEST_F(EvolutionRunTest, WritesEveryFileWithTheDocumentedContents) {
   const RunSummary s = start_run(small_experiment(), root_ / "run", testing::test_tasks(), serial_);
   EXPECT_TRUE(s.finished);
   EXPECT_EQ(s.trials, 750);
   EXPECT_EQ(s.generations, 25);
-  for (const char* file : {"config.toml", "log.csv", "dpe.log", "best.json", "structures.json", "checkpoint.json",
-                           "result.json"})
+  for (const char* file : {"config.toml", "log.csv", "dpe.log", "lineage.csv", "best.json", "structures.json",
+                           "checkpoint.json", "result.json"})
     EXPECT_TRUE(fs::exists(root_ / "run" / file)) << file;
 
   std::istringstream log(read_file(root_ / "run" / "log.csv"));

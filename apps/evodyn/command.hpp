@@ -37,6 +37,7 @@ Command analyze_behavior_command();
 Command analyze_clamp_command();
 Command analyze_gait_command();
 Command analyze_scripted_command();
+Command analyze_stages_command();
 
 // The processes evaluating for this command: this one alone, or the ranks of an MPI job
 // (set by main before a command runs).

@@ -19,7 +19,7 @@ namespace {
 std::vector<Command> commands() {
   return {evolve_command(),  info_command(),           score_command(),         replay_command(),
           render_command(),  body_command(),           analyze_behavior_command(), analyze_clamp_command(),
-          analyze_gait_command(), analyze_scripted_command()};
+          analyze_gait_command(), analyze_scripted_command(), analyze_stages_command()};
 }
 
 // Scripts read the last line of stderr: a message from a library (MuJoCo's parser

@@ -17,7 +17,7 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
   const nlohmann::json j = {{"format", kFormat}, {"version", kVersion}, {"finished", c.finished},
                             {"seconds", c.seconds}, {"config", c.config}, {"history", to_json(c.history)},
                             {"zooms", to_json(c.zooms)}, {"ga", c.ga_state}, {"result", c.result},
-                            {"fingerprint", c.fingerprint}};
+                            {"fingerprint", c.fingerprint}, {"lineage", to_json(c.lineage)}};
   write_file_atomically(path, j.dump());
 }
 
@@ -44,6 +44,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
     c.ga_state = j.at("ga");
     c.result = j.at("result");
     c.fingerprint = j.value("fingerprint", std::string());
+    if (j.contains("lineage")) c.lineage = lineage_from_json(j["lineage"]);
   } catch (const nlohmann::json::exception& e) {
     throw Error(source + ": corrupt checkpoint: " + e.what());
   }

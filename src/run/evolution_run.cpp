@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -52,6 +53,7 @@ class EvolutionRun {
     history_ = checkpoint.history;
     checkpointed_generations_ = history_.size();
     zooms_ = checkpoint.zooms;
+    lineage_ = checkpoint.lineage;
     earlier_seconds_ = checkpoint.seconds;
   }
 
@@ -59,6 +61,7 @@ class EvolutionRun {
     write_file_atomically(dir_ / "config.toml", config_to_toml(config_));
     write_file_atomically(dir_ / "log.csv", log_csv(history_));
     write_file_atomically(dir_ / "dpe.log", dpe_log(zooms_));
+    write_file_atomically(dir_ / "lineage.csv", lineage_csv(parameter_names(), lineage_));
     save_checkpoint(false, nullptr);
   }
 
@@ -83,9 +86,11 @@ class EvolutionRun {
     for (std::int64_t session_generations = 1;; ++session_generations) {
       evaluate_generation();
       history_.push_back({ga_.stats(), elapsed()});
+      lineage_.push_back(generation_best());
       if (options_.progress)
         options_.progress({ga_.stats(), ga_.settings().total_trials, session_trials_, session_seconds()});
       write_file_atomically(dir_ / "log.csv", log_csv(history_));
+      write_file_atomically(dir_ / "lineage.csv", lineage_csv(parameter_names(), lineage_));
       // Each write is synced to disk; best.json only changes with a new best.
       if (history_.size() == 1 || ga_.stats().best_ever != history_[history_.size() - 2].stats.best_ever)
         write_genome(dir_ / "best.json", best_record());
@@ -125,6 +130,19 @@ class EvolutionRun {
                     " of generation " + std::to_string(generation));
     ga_.record(indices, result.errors, static_cast<std::int64_t>(result.diverged));
     session_trials_ += static_cast<std::int64_t>(indices.size());
+  }
+
+  std::vector<std::string> parameter_names() const {
+    std::vector<std::string> names;
+    for (const auto& spec : ga_.encoding().params()) names.push_back(spec.name);
+    return names;
+  }
+
+  // The generation's best genome, decoded before DPE can zoom its intervals.
+  LineageEntry generation_best() const {
+    const auto errors = ga_.errors();
+    const auto best = static_cast<std::size_t>(std::min_element(errors.begin(), errors.end()) - errors.begin());
+    return {ga_.generation(), errors[best], ga_.encoding().decode(ga_.population()[best])};
   }
 
   // The best single draw of a noisy search is mostly luck: re-score the best few saved
@@ -219,6 +237,7 @@ class EvolutionRun {
   void save_checkpoint(bool finished, const nlohmann::json& result) {
     Checkpoint c{config_.to_json(), ga_.save_state(), history_, zooms_, elapsed(), finished, result};
     c.fingerprint = fingerprint_;
+    c.lineage = lineage_;
     write_checkpoint(dir_ / "checkpoint.json", c);
     checkpointed_generations_ = history_.size();
   }
@@ -238,6 +257,7 @@ class EvolutionRun {
   std::vector<LogRow> history_;
   std::size_t checkpointed_generations_ = 0;  // rows of history_ the checkpoint on disk holds
   std::vector<DpeZoom> zooms_;
+  std::vector<LineageEntry> lineage_;
   double earlier_seconds_ = 0.0;
   Clock::time_point session_start_;
   std::int64_t session_trials_ = 0;

@@ -9,7 +9,7 @@ namespace fs = std::filesystem;
 
 // What a run writes into its folder; a new run would overwrite or mix with any of them.
 constexpr const char* kRunFiles[] = {"checkpoint.json", "log.csv", "result.json", "best.json", "structures.json",
-                                     "config.toml", "dpe.log", "fitness.png"};
+                                     "config.toml", "dpe.log", "lineage.csv", "fitness.png"};
 
 // The nearest part of `dir` that exists, or an empty path when none does (a relative path).
 fs::path existing_ancestor(const fs::path& dir) {

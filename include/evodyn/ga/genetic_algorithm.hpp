@@ -95,6 +95,9 @@ class GeneticAlgorithm {
   // Errors of those genomes, in the same order; updates statistics, best and saved structures.
   void record(std::span<const std::size_t> indices, std::span<const double> errors, std::int64_t diverged);
   const GenerationStats& stats() const { return stats_; }
+  // The current population's errors, index for index (a genome not evaluated this generation
+  // keeps the error it was copied with).
+  std::span<const double> errors() const { return errors_; }
 
   // True when the budget is spent or a stopping rule fired at a check (every generation, or
   // GAucsd's reports); reason says which.

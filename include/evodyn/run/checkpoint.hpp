@@ -1,11 +1,12 @@
 #pragma once
 // DIR/checkpoint.json: everything a run needs to continue bit-identically after
 // an interruption (the config, the GA state between generations, the log
-// history, the DPE zooms, the wall time of earlier sessions). Written atomically
+// history, the DPE zooms, each generation's best, the wall time of earlier sessions). Written atomically
 // at every generation boundary.
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "evodyn/run/lineage.hpp"
 #include "evodyn/run/run_log.hpp"
 
 namespace evodyn {
@@ -19,6 +20,7 @@ struct Checkpoint {
   bool finished = false;
   nlohmann::json result;    // result.json's contents once finished
   std::string fingerprint;  // TaskModel::fingerprint() when the run started; empty in older checkpoints
+  std::vector<LineageEntry> lineage;  // each generation's best; empty in older checkpoints
 };
 
 void write_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
