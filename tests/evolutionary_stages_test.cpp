@@ -40,6 +40,21 @@ TEST(EvolutionaryStages, HexapodStagesFollowTheirRules) {
   EXPECT_EQ(hexapod_stage(walked(0.5, 0, 0)), "push") << "standing still never falls but does not step";
 }
 
+TEST(EvolutionaryStages, AHexapodSwingingEveryLegAtOnceIsAPronkOffThePapersPath) {
+  GenerationWalks pronk = walked(8.0, 4, 0);
+  pronk.in_phase = 3;
+  EXPECT_EQ(hexapod_stage(pronk), kPronkStage) << "in phase in most walks";
+  pronk.in_phase = 2;
+  EXPECT_EQ(hexapod_stage(pronk), "falling") << "in phase in half the walks";
+  std::vector<GenerationWalks> run{walked(0, 0, 0), walked(3, 4, 0), walked(5, 0, 0), walked(6, 0, 4), pronk};
+  run.back().in_phase = 4;
+  for (std::size_t g = 0; g < run.size(); ++g) run[g].generation = static_cast<std::int64_t>(g);
+  assign_stages(run, true);
+  const nlohmann::json j = stages_to_json(run, true);
+  EXPECT_EQ(j["first"][kPronkStage], 4);
+  EXPECT_TRUE(j["in_order"].get<bool>()) << "the pronk is not one of the paper's stages";
+}
+
 TEST(EvolutionaryStages, LegStagesCompareWithTheLastGeneration) {
   std::vector<GenerationWalks> run{walked(0, 0, 0, 20), walked(3, 0, 0, 60), walked(3, 0, 0, 91), walked(4, 0, 0, 100)};
   assign_stages(run, false);
@@ -59,7 +74,7 @@ TEST(EvolutionaryStages, TheSummaryNamesFirstGenerationsAndTheOrder) {
   EXPECT_EQ(j["first"]["stable"], 20);
   EXPECT_EQ(j["first"]["tripod"], 30);
   EXPECT_TRUE(j["in_order"].get<bool>());
-  std::swap(run[1], run[2]);
+  std::swap(run[1].stage, run[2].stage);
   EXPECT_FALSE(stages_to_json(run, true)["in_order"].get<bool>()) << "stable before falling";
   run.pop_back();
   j = stages_to_json(run, true);
@@ -81,9 +96,14 @@ TEST_F(StagesCli, EveryAnalysedGenerationOfALineageGetsAStage) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   const auto& rows = j["generations"];
-  ASSERT_EQ(rows.size(), 3u) << "generations 0 and 2, and the last (3)";
-  EXPECT_EQ(rows[0]["generation"], 0);
-  EXPECT_EQ(rows[2]["generation"], 3);
+  const auto lineage = nlohmann::json::parse(read_file(run_dir / "checkpoint.json"))["lineage"];
+  ASSERT_GE(lineage.size(), 3u);
+  const std::int64_t last = lineage.back()["generation"];
+  std::vector<std::int64_t> analysed;  // every second generation, and the last
+  for (std::int64_t g = 0; g <= last; g += 2) analysed.push_back(g);
+  if (last % 2) analysed.push_back(last);
+  ASSERT_EQ(rows.size(), analysed.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) EXPECT_EQ(rows[k]["generation"], analysed[k]);
   for (const auto& row : rows) {
     EXPECT_TRUE(row["stage"] == "push" || row["stage"] == "falling" || row["stage"] == "stable" ||
                 row["stage"] == "tripod") << row;

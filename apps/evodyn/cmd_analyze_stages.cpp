@@ -2,6 +2,7 @@
 // behaviour of each generation's best genome (the run's lineage), walked from fresh starts.
 #include <cstdio>
 #include <iostream>
+#include <map>
 
 #include "command.hpp"
 #include "evodyn/analysis/evolutionary_stages.hpp"
@@ -15,15 +16,17 @@ namespace {
 // The error curve with each analysed generation's best as a point coloured by its stage.
 void draw_stages(const std::filesystem::path& path, const std::vector<GenerationWalks>& generations, bool hexapod,
                  const std::string& title) {
-  static const char* kColours[] = {"#7f7f7f", "#d62728", "#ff7f0e", "#2ca02c"};
+  static const std::map<std::string, std::string> kColours = {
+      {"push", "#7f7f7f"},   {"falling", "#d62728"},  {"stepping", "#d62728"},   {"stable", "#ff7f0e"},
+      {"tripod", "#2ca02c"}, {"fine-tuned", "#2ca02c"}, {kPronkStage, "#9467bd"}};
   Figure f;
   f.title = title;
   f.xlabel = "generation";
   f.ylabel = "error of the generation's best";
   f.log_y = true;
-  const auto names = stage_names(hexapod);
+  const auto names = stage_labels(hexapod);
   for (std::size_t s = 0; s < names.size(); ++s) {
-    Series points{names[s], {}, {}, "points pt 7 ps 0.8", kColours[s + (hexapod ? 0 : 1)]};
+    Series points{names[s], {}, {}, "points", kColours.at(names[s])};
     for (const auto& g : generations)
       if (g.stage == names[s] && g.error > 0) {
         points.x.push_back(static_cast<double>(g.generation));
@@ -41,7 +44,7 @@ void print_table(const std::vector<GenerationWalks>& generations, const nlohmann
                 g.error, g.stage.c_str(), g.swing_onsets, g.walks_with_falls, g.walks, g.stable_tripods, g.in_phase,
                 g.speed);
   std::cout << "\nfirst generation in each stage:";
-  for (const auto& stage : stage_names(hexapod)) {
+  for (const auto& stage : stage_labels(hexapod)) {
     const nlohmann::json& generation = summary["first"][stage];
     std::cout << "  " << stage << " " << (generation.is_null() ? "never" : generation.dump());
   }

@@ -30,6 +30,12 @@ std::vector<std::string> stage_names(bool hexapod) {
   return {"push", "stepping", "fine-tuned"};
 }
 
+std::vector<std::string> stage_labels(bool hexapod) {
+  auto labels = stage_names(hexapod);
+  if (hexapod) labels.push_back(kPronkStage);
+  return labels;
+}
+
 void assign_stages(std::vector<GenerationWalks>& generations, bool hexapod, const StageRules& rules) {
   if (generations.empty()) return;
   const double final_distance = generations.back().distance;
@@ -39,7 +45,8 @@ void assign_stages(std::vector<GenerationWalks>& generations, bool hexapod, cons
     if (!steps)
       g.stage = "push";
     else if (hexapod)
-      g.stage = majority(g.stable_tripods) ? "tripod"
+      g.stage = majority(g.stable_tripods)          ? "tripod"
+                : majority(g.in_phase)              ? kPronkStage
                 : 2 * g.walks_with_falls >= g.walks ? "falling"
                                                     : "stable";
     else
@@ -56,14 +63,16 @@ nlohmann::json stages_to_json(const std::vector<GenerationWalks>& generations, b
                     {"distance", g.distance}});
   nlohmann::json first = nlohmann::json::object();
   std::vector<std::int64_t> firsts;
-  for (const auto& name : stage_names(hexapod)) {
+  const auto paper = stage_names(hexapod);
+  for (const auto& name : stage_labels(hexapod)) {
     const auto reached = std::find_if(generations.begin(), generations.end(),
                                       [&](const GenerationWalks& g) { return g.stage == name; });
     first[name] = reached == generations.end() ? nlohmann::json() : nlohmann::json(reached->generation);
-    if (reached != generations.end()) firsts.push_back(reached->generation);
+    if (reached != generations.end() && std::find(paper.begin(), paper.end(), name) != paper.end())
+      firsts.push_back(reached->generation);
   }
   // In order: every stage reached, each first seen no earlier than the one before it.
-  const bool in_order = firsts.size() == stage_names(hexapod).size() && std::is_sorted(firsts.begin(), firsts.end());
+  const bool in_order = firsts.size() == paper.size() && std::is_sorted(firsts.begin(), firsts.end());
   return {{"generations", rows}, {"first", first}, {"in_order", in_order}};
 }
 

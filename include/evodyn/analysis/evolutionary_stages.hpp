@@ -9,6 +9,9 @@
 //   falling  it steps, and at least half of its walks fall;
 //   stable   it steps, most walks never fall, but most are not stable tripods;
 //   tripod   most walks are statically stable tripods.
+// Besides them, off the paper's path: "pronk", a hexapod that steps with every leg swinging at
+// once in most walks (it falls at each swing and is stuck there: evodyn's acceptance runs found
+// it often), told apart so that a run's lock-in generation shows.
 // Single leg (section 5.2, claim 13: it "planted" its foot and "pushed", then stepped
 // rhythmically but suboptimally, then was "fine-tuned"):
 //   push        no stepping;
@@ -49,11 +52,15 @@ GenerationWalks walk_generation(const GaitWalks& genome, std::int64_t generation
 // Sets each generation's stage; `hexapod` picks the four hexapod stages, else the leg's three.
 void assign_stages(std::vector<GenerationWalks>& generations, bool hexapod, const StageRules& rules = {});
 
-// The stages in their order for this kind of body.
-std::vector<std::string> stage_names(bool hexapod);
+inline constexpr const char* kPronkStage = "pronk";
 
-// Every generation's numbers and stage; "first": the first generation in each stage (null when
-// never reached); "in_order": whether the stages first appear in the paper's order.
+// The paper's stages in their order for this kind of body.
+std::vector<std::string> stage_names(bool hexapod);
+// Those and, for the hexapod, the pronk: every label assign_stages gives.
+std::vector<std::string> stage_labels(bool hexapod);
+
+// Every generation's numbers and stage; "first": the first generation with each label (null when
+// never reached); "in_order": whether the paper's stages first appear in the paper's order.
 nlohmann::json stages_to_json(const std::vector<GenerationWalks>& generations, bool hexapod);
 
 }  // namespace evodyn
