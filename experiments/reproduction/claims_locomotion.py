@@ -3,7 +3,7 @@ import math
 import statistics
 
 from . import figures, measures
-from .claims import Claim, Finding, PARTLY, REPRODUCED, NOT, best_table, count_lines, count_rule, decide, number, table
+from .claims import Claim, Finding, PARTLY, REPRODUCED, NOT, NOT_RUN, best_table, count_lines, count_rule, decide, number, table
 
 SECTION = "5 Locomotion"
 LEGS = {"reflexive": "leg_reflexive", "CPG": "leg_cpg", "mixed": "leg_mixed"}
@@ -20,6 +20,7 @@ FIG_START = -0.95        # Figs. 11-12: leg started at 95% of its full backward 
 STROKE = 2 * 15 * math.sin(math.pi / 6)
 FIRST_STAGE = 2 * STROKE  # a push and a coast, no stepping
 FINAL_STAGE = 0.9        # within this share of the run's final distance
+STAGE_WALKS = 3          # walks per analysed generation's best (`evodyn analyze stages --walks`)
 
 
 def walk(study, run, lesion=False):
@@ -54,9 +55,28 @@ def leg_traces(study, run):
     return intact, lesioned
 
 
-def stages(study):
-    rows, ordered = [], []
-    for label, e in LEGS.items():
+def stage_rows(study, runs, hexapod):
+    """Rows of first generations per stage by behaviour (`evodyn analyze stages`), and which runs
+    show the paper's stages in order; runs without a lineage are listed apart."""
+    labels = ["push", "falling", "stable", "tripod", "pronk"] if hexapod else ["push", "stepping", "fine-tuned"]
+    rows, ordered, without = [], [], []
+    for r in runs:
+        found = study.stages(r, STAGE_WALKS)
+        if found is None:
+            without.append(r.name)
+            continue
+        ordered.append(found["in_order"])
+        first = found["first"]
+        rows.append((r.name, *["-" if first[label] is None else first[label] for label in labels],
+                     "yes" if found["in_order"] else "no"))
+    header = ["run", *[f"first generation: {label}" for label in labels], "in the paper's order"]
+    return table(header, rows), ordered, without
+
+
+def error_band_stages(study):
+    """The earlier rule (bands of the error curve), reported beside the behavioural one."""
+    ordered = []
+    for e in LEGS.values():
         for r in study.runs(e):
             top = measures.model_numeric(study.repo, r.config["task.model"], "max_speed") * r.config["task.duration"]
             distance = [top - math.sqrt(row["best"]) for row in r.log]
@@ -64,16 +84,37 @@ def stages(study):
             first = [next((g for g, d in enumerate(distance) if test(d)), None) for test in
                      (lambda d: d <= FIRST_STAGE, lambda d: FIRST_STAGE < d < FINAL_STAGE * final,
                       lambda d: d >= FINAL_STAGE * final)]
-            ok = None not in first and first[0] < first[1] < first[2]
-            ordered.append(ok)
-            rows.append((r.name, number(distance[0]), *[("-" if g is None else g) for g in first], number(final)))
-    numbers = table(["run", "best distance, generation 0", "first generation: push only (<= 2 strokes)",
-                     "stepping", "within 10% of final", "final best distance"], rows)
-    numbers += ["", f"Distances from the generation's best error: max_speed x duration - sqrt(error); "
-                    f"one stroke is {STROKE:g}. For mixed runs the error averages both conditions."]
+            ordered.append(None not in first and first[0] < first[1] < first[2])
+    return decide(all(ordered), sum(ordered) >= len(ordered) / 2), ordered
+
+
+def stages_finding(numbers, ordered, without, what):
+    if not ordered:
+        return Finding(NOT_RUN, f"no {what} run has a lineage (runs made before evodyn kept each generation's "
+                                f"best): {', '.join(without)}; re-run them.", numbers, [])
     verdict = decide(all(ordered), sum(ordered) >= len(ordered) / 2)
-    why = f"{sum(ordered)} of {len(ordered)} leg runs pass through the three stages in order"
+    why = f"{sum(ordered)} of {len(ordered)} {what} runs pass through the stages in the paper's order"
+    if without:
+        why += f" ({len(without)} runs without a lineage not judged: {', '.join(without)})"
     return Finding(verdict, why + ".", numbers, [])
+
+
+def stages(study):
+    runs = [r for e in LEGS.values() for r in study.runs(e)]
+    numbers, ordered, without = stage_rows(study, runs, hexapod=False)
+    earlier, earlier_ordered = error_band_stages(study)
+    numbers += ["", f"By behaviour: each analysed generation's best walked {STAGE_WALKS} times from fresh starts (`evodyn "
+                    "analyze stages`). The earlier rule (bands of the error curve, replaced in issue 19 before any "
+                    f"run with a lineage existed): {earlier}, {sum(earlier_ordered)} of {len(earlier_ordered)} in order."]
+    return stages_finding(numbers, ordered, without, "leg")
+
+
+def hexapod_stages(study):
+    runs = [r for e in WALKERS.values() for r in study.runs(e)]
+    numbers, ordered, without = stage_rows(study, runs, hexapod=True)
+    numbers += ["", "A pronk (every leg in phase in most walks) is off the paper's path; its first generation shows "
+                    "when a run locked into it."]
+    return stages_finding(numbers, ordered, without, "hexapod")
 
 
 def reflexive_lesion(study):
@@ -229,10 +270,26 @@ CLAIMS = [
           "their foot, pushed the body as far forward as possible, and then stopped. Next, insects appeared that "
           "were capable of rhythmically lifting their leg and swinging it forward. However, these stepping "
           "movements were suboptimal ... In the final stage, the controllers were fine-tuned",
-          f"Each generation's best distance is put in a stage: push only (at most {FIRST_STAGE:g}, two strokes), "
-          f"stepping, or within {1 - FINAL_STAGE:.0%} of the run's final distance. Reproduced if every leg run "
-          "(all three sensor conditions) enters the three stages in that order; partly if at least half do; "
-          "otherwise not.", tuple(LEGS.values()), stages),
+          f"About 50 generations' best genomes per run (the lineage), each walked {STAGE_WALKS} times from fresh "
+          "starts (`evodyn analyze stages`), are put in a stage by what they do: push (fewer than 2 swing onsets "
+          "per leg), stepping, or fine-tuned (stepping, and at least 90% of the last analysed generation's "
+          "distance). Reproduced if every leg run (all three sensor conditions) first shows the three stages in "
+          "that order; partly if at least half do; otherwise not. (By behaviour since issue 19, fixed before any "
+          "run with a lineage existed; the earlier rule, bands of the error curve, is reported beside it.)",
+          tuple(LEGS.values()), stages),
+    Claim("Hexapods pass through four evolutionary stages on the way to the tripod", SECTION,
+          "In all 11 trials, the insects passed through four distinct evolutionary stages. In the first stage, "
+          "insects appeared that moved forward by planting all six feet and pushing until they fell. Next, insects "
+          "evolved the ability to swing their legs rhythmically in an uncoordinated fashion. These insects made "
+          "regular forward progress but fell often. In the third stage, insects utilizing statically stable gaits "
+          "appeared, but their coordination was still suboptimal. In the fourth and final stage, the efficiency of "
+          "locomotion slowly improved.",
+          f"Each from-scratch walker run's lineage as for the legs, {STAGE_WALKS} walks per analysed "
+          "generation: push (fewer than 2 swing onsets per leg), falling (steps; at least half the walks fall), "
+          "stable (most walks never fall; most are not stable tripods), tripod (most walks are stable tripods: "
+          "the efficient gait the runs converge on, the paper's next claim); a pronk (most walks in phase) is off this path. Reproduced if every run first shows the four stages in "
+          "that order; partly if at least half do; otherwise not. (New in issue 19, fixed before any run with a "
+          "lineage existed.)", tuple(WALKERS.values()), hexapod_stages),
     Claim("Removing the sensor of a reflexive leg controller abolishes rhythmic stepping (Fig. 11A)", SECTION,
           "Under these conditions, we found that the controller generates only a single step; this lesion has "
           "abolished the circuit's ability to lift the leg rhythmically. Similar results were obtained with the "

@@ -4,6 +4,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from . import measures, plan
+from .runs import EvodynError
 
 
 @dataclass(eq=False)  # identity: the analysis caches key on runs
@@ -66,6 +67,18 @@ class Study:
     @functools.lru_cache(maxsize=None)
     def gait(self, run, seed, lesion=False):
         return measures.gait(self.evodyn, run.genome, seed=seed, lesion=lesion)
+
+    @functools.lru_cache(maxsize=None)
+    def stages(self, run, walks=3, analysed=50):
+        """`evodyn analyze stages` on the run (about `analysed` generations, each best walked
+        `walks` times), or None for a run saved before lineages were kept."""
+        every = max(1, len(run.log) // analysed)
+        try:
+            return self.evodyn.json("analyze", "stages", "--run", run.folder, "--walks", walks, "--every", every)
+        except EvodynError as e:
+            if "no lineage" in str(e):
+                return None
+            raise
 
     @functools.lru_cache(maxsize=None)
     def walk_trace(self, run, lesion=False, start_fraction=None):

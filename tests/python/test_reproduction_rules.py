@@ -23,3 +23,44 @@ def test_counts_are_judged_by_consistency_not_equality():
     assert count_verdict(5, 11, 11, 11)[0] == PARTLY
     assert count_verdict(0, 11, 11, 11)[0] == NOT
     assert count_verdict(0, 3, 2, 3) == (NOT, pytest.approx(0.4))  # consistent, but nothing succeeded
+
+
+class StagesStudy:
+    """A study whose runs' `analyze stages` answers are given: None for a run without a lineage."""
+
+    def __init__(self, answers):
+        self.answers = answers
+
+    def runs(self, experiment):
+        return [run for run in self.answers if run.experiment == experiment]
+
+    def stages(self, run, walks):
+        return self.answers[run]
+
+
+class StagesRun:
+    def __init__(self, experiment, name):
+        self.experiment, self.name = experiment, name
+
+
+def stages_answer(in_order, **first):
+    labels = ("push", "falling", "stable", "tripod", "pronk")
+    return {"in_order": in_order, "first": {label: first.get(label) for label in labels}}
+
+
+def test_hexapod_stages_count_runs_in_the_papers_order_and_set_aside_runs_without_a_lineage():
+    from reproduction.claims import NOT_RUN
+    from reproduction.claims_locomotion import WALKERS, hexapod_stages
+    walker = WALKERS["reflexive"]
+    ordered = StagesRun(walker, "ordered")
+    pronk = StagesRun(walker, "pronk")
+    old = StagesRun(walker, "old")
+    answers = {ordered: stages_answer(True, push=0, falling=3, stable=9, tripod=20),
+               pronk: stages_answer(False, push=0, falling=2, pronk=5), old: None}
+    finding = hexapod_stages(StagesStudy(answers))
+    assert finding.verdict == PARTLY  # one of the two judged runs
+    assert "1 of 2 hexapod runs" in finding.why and "old" in finding.why
+    assert any("| pronk | 0 | 2 | - | - | 5 | no |" in line for line in finding.numbers)
+    assert hexapod_stages(StagesStudy({ordered: answers[ordered]})).verdict == REPRODUCED
+    assert hexapod_stages(StagesStudy({pronk: answers[pronk]})).verdict == NOT
+    assert hexapod_stages(StagesStudy({old: None})).verdict == NOT_RUN
