@@ -41,11 +41,15 @@ class Evodyn:
         return json.loads(self(*args, "--json"))
 
 
+# Sections of `evodyn info --json` that describe the build, not the experiment.
+NOT_CONFIG = {"evaluation"}
+
+
 def flat_config(info):
     """`evodyn info --json` regrouped into the flat dotted keys a checkpoint stores."""
     flat = {"task.name": info["task"]}
     for section, keys in info.items():
-        if isinstance(keys, dict):
+        if isinstance(keys, dict) and section not in NOT_CONFIG:
             prefix = "task" if section == "task_settings" else section
             flat.update({f"{prefix}.{k}": v for k, v in keys.items()})
     return flat
