@@ -1,14 +1,18 @@
 #!/usr/bin/env python3
 """Does evolving the body with its controller find the tripod more often than a fixed body?
 
-Evolves the quick hexapod twice per seed, on the shipped insect (configs/walker_quick.toml) and with
-leg length, hip spacing and hip range as body genes (configs/walker_body_genes.toml), at the same
-population and trial budget; walks each run's chosen genome WALKS times from fresh starts
+Evolves a hexapod config twice per seed, on the shipped insect and with leg length, hip spacing and
+hip range as body genes (the ranges of configs/walker_body_genes.toml), at the same population and
+trial budget; walks each run's chosen genome WALKS times from fresh starts
 (`evodyn analyze gait --walks`), and writes a table, the verdict and figures: the body genes of
-every generation's best (lineage.csv), and speed against stable tripods per run.
+every generation's best (lineage.csv), speed against stable tripods per run, and a filmstrip of each
+co-evolved walker on its body.
 
-    python3 experiments/body_coevolution.py [--seeds 1 2 3 4 5] [--population 500] [--trials 40000]
-        [--out runs/coevolution] [--figures docs/figures] [--evodyn build/bin/evodyn]
+    python3 experiments/body_coevolution.py [--config configs/walker_quick.toml] [--seeds 1 2 3 4 5]
+        [--population 500] [--trials 40000] [--out runs/coevolution] [--figures docs/figures]
+
+The Appendix budget: --config configs/walker_reflexive.toml --trials 100000 --out runs/coevolution-appendix.
+Figures are named after the --out folder (coevolution_genes.png, coevolution_outcomes.png).
 
 The rule, fixed before seeds 2-5 were run (seed 1 had been seen): a run is a stable tripod when at
 least half of its walks are tripods without a fall (the acceptance rule of docs/ACCEPTANCE.md);
@@ -19,6 +23,7 @@ Resumable: finished runs are reused, interrupted ones resumed.
 import argparse
 import csv
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -30,13 +35,19 @@ from reproduction.report import write_atomically  # noqa: E402
 from reproduction.runs import Evodyn, RunFolders  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
-ARMS = {"fixed": "configs/walker_quick.toml", "genes": "configs/walker_body_genes.toml"}
-GENES = ("body.leg_length", "body.hip_spacing", "body.hip_range")
+# fixed: the config's body; genes: the body co-evolved; evolved: a controller evolved from scratch on
+# the body the genes run of the same seed ended with, held fixed (is it the body or the co-evolution?).
+ARMS = ("fixed", "genes", "evolved")
+ARM_LOOKS = {"fixed": ("o", "#7f7f7f", "shipped body"), "genes": ("s", "#2ca02c", "body genes"),
+             "evolved": ("^", "#1f77b4", "co-evolved body, fixed")}
+GENE_RANGES = {"leg_length": "[10.0,20.0]", "hip_spacing": "[8.0,16.0]", "hip_range": "[0.3,0.7]"}
+GENES = tuple(f"body.{feature}" for feature in GENE_RANGES)
 SHIPPED = {"body.leg_length": 15.0, "body.hip_spacing": 12.5, "body.hip_range": 0.5236}
 
 
 def arguments():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--config", default="configs/walker_quick.toml", help="the hexapod experiment of both arms")
     p.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5])
     p.add_argument("--population", type=int, default=500)
     p.add_argument("--trials", type=int, default=40000)
@@ -67,6 +78,14 @@ def measure(evodyn, folder, a):
             "stable": 2 * walks["stable_tripod"] >= walks["count"]}
 
 
+def film(evodyn, folder, path):
+    """A filmstrip of the evolved walker on its evolved body: 20 time units, 8 frames."""
+    scratch = folder / "film"
+    evodyn("render", "--genome", folder / "best.json", "--out", scratch, "--duration", 20, "--fps", 10,
+           "--frames-every", 0, "--no-video", "--width", 480, "--height", 320)
+    (scratch / "filmstrip.png").replace(path)
+
+
 def gene_figure(path, lineages):
     import matplotlib
     matplotlib.use("Agg")
@@ -90,10 +109,10 @@ def outcome_figure(path, results, walks):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axis = plt.subplots(figsize=(6, 4.2))
-    for arm, marker, colour in (("fixed", "o", "#7f7f7f"), ("genes", "s", "#2ca02c")):
+    for arm, (marker, colour, label) in ARM_LOOKS.items():
         runs = [r for (a, _), r in results.items() if a == arm]
         axis.scatter([r["stable_tripods"] for r in runs], [r["speed"] for r in runs], marker=marker,
-                     color=colour, label={"fixed": "shipped body", "genes": "body genes"}[arm], s=50)
+                     color=colour, label=label, s=50, alpha=0.8)
     axis.set_xlabel(f"stable tripods in {walks} walks")
     axis.set_ylabel("mean speed")
     axis.set_xlim(-1, walks + 1)
@@ -120,15 +139,27 @@ def main():
     evodyn = Evodyn(a.evodyn, REPO)
     folders = RunFolders(evodyn, REPO / a.out, a.threads)
     results, lineages = {}, {}
+    prefix = Path(a.out).name
+    figures = REPO / a.figures
+    figures.mkdir(parents=True, exist_ok=True)
+    budget = (f"ga.population_size={a.population}", f"ga.total_trials={a.trials}")
+    genes = tuple(f"body.genes.{feature}={bounds}" for feature, bounds in GENE_RANGES.items())
+    out = REPO / a.out
     for seed in a.seeds:
-        for arm, config in ARMS.items():
-            spec = RunSpec(Experiment(f"coevolution-{arm}", config, "walker", {}), seed,
-                           (f"ga.population_size={a.population}", f"ga.total_trials={a.trials}"))
+        for arm in ARMS:
+            body = out / f"evolved-body-seed{seed}.xml"
+            assignments = {"fixed": budget, "genes": budget + genes,
+                           "evolved": budget + (f"task.model={os.path.relpath(body, REPO)}",)}[arm]
+            spec = RunSpec(Experiment(f"coevolution-{arm}", a.config, "walker", {}), seed, assignments)
             done = folders.bring_up_to_date(spec)
             folder = folders.folder(spec)
             results[(arm, seed)] = measure(evodyn, folder, a)
             if arm == "genes":
                 lineages[seed] = lineage_genes(folder)
+                film(evodyn, folder, figures / f"{prefix}_body_seed{seed}.png")
+                evodyn("body", "--from-genome", folder / "best.json", "--out", body)
+            if arm == "evolved":
+                results[(arm, seed)]["genes"] = results[("genes", seed)]["genes"]
             r = results[(arm, seed)]
             print(f"seed {seed} {arm:5s} ({done}): stable tripods {r['stable_tripods']}/{a.walks}, "
                   f"speed {r['speed']:.2f}", flush=True)
@@ -138,15 +169,14 @@ def main():
     verdict = "yes" if counts["genes"] > counts["fixed"] else "no"
     report = (f"{table(results, a.seeds)}\n\nStable tripods (at least half of {a.walks} walks): body genes "
               f"{counts['genes']} of {n}, shipped body {counts['fixed']} of {n} (Fisher's exact p = {p:.3g}). "
-              f"Co-evolution finds the tripod more often: {verdict}.\n")
-    out = REPO / a.out
+              f"Co-evolution finds the tripod more often: {verdict}. A controller evolved from scratch on the "
+              f"co-evolved body, held fixed: {counts['evolved']} of {n} (descriptive: this arm was added after "
+              "seeds 1 and 2 of the others were seen, and is not part of the verdict).\n")
     write_atomically(out / "table.md", report)
-    figures = REPO / a.figures
-    figures.mkdir(parents=True, exist_ok=True)
-    gene_figure(figures / "coevolution_genes.png", lineages)
-    outcome_figure(figures / "coevolution_outcomes.png", results, a.walks)
+    gene_figure(figures / f"{prefix}_genes.png", lineages)
+    outcome_figure(figures / f"{prefix}_outcomes.png", results, a.walks)
     print("\n" + report)
-    print(f"table: {out / 'table.md'}; figures: {figures}/coevolution_genes.png, coevolution_outcomes.png")
+    print(f"table: {out / 'table.md'}; figures: {figures}/{prefix}_genes.png, {prefix}_outcomes.png")
 
 
 if __name__ == "__main__":
