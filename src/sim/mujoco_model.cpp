@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <vector>
 
@@ -20,6 +21,13 @@ std::atomic<std::size_t> compilations{0};
 // while it runs, so two compilations at once (genomes' bodies built by several workers) would
 // race: compilations take turns.
 std::mutex compiler_turn;
+
+// The virtual file system of compilations from memory, which take their turns on it: a 2 MB
+// struct that, made afresh for every body, cost more in page faults than the compilation.
+mjVFS& compiler_vfs() {
+  static const auto vfs = std::make_unique<mjVFS>();
+  return *vfs;
+}
 
 void throw_on_error(const char* message) { throw Error(std::string("MuJoCo: ") + message); }
 void count_warning(const char*) { warnings.fetch_add(1, std::memory_order_relaxed); }
@@ -66,24 +74,25 @@ ModelPtr load_model(const std::string& path) {
 
 ModelPtr load_model_from_string(const std::string& xml, const std::string& name, const std::filesystem::path& as_file) {
   install_mujoco_handlers();
-  auto vfs = std::make_unique<mjVFS>();  // ~2 MB: never on the stack
-  mj_defaultVFS(vfs.get());
   const std::string file = as_file.string();
-  if (mj_makeEmptyFileVFS(vfs.get(), file.c_str(), static_cast<int>(xml.size())) != 0)
-    throw Error(name + ": cannot stage the model in MuJoCo's virtual file system");
-  const int index = mj_findFileVFS(vfs.get(), file.c_str());
-  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
   char error[1000] = "";
   mjModel* m = nullptr;
   compilations.fetch_add(1, std::memory_order_relaxed);
-  try {
+  {
     const std::lock_guard turn(compiler_turn);
-    m = mj_loadXML(file.c_str(), vfs.get(), error, sizeof error);
-  } catch (const Error& e) {
-    mj_deleteVFS(vfs.get());
-    throw Error(name + ": " + e.what());
+    mjVFS& vfs = compiler_vfs();
+    mj_defaultVFS(&vfs);
+    if (mj_makeEmptyFileVFS(&vfs, file.c_str(), static_cast<int>(xml.size())) != 0)
+      throw Error(name + ": cannot stage the model in MuJoCo's virtual file system");
+    std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, file.c_str())], xml.data(), xml.size());
+    try {
+      m = mj_loadXML(file.c_str(), &vfs, error, sizeof error);
+    } catch (const Error& e) {
+      mj_deleteVFS(&vfs);
+      throw Error(name + ": " + e.what());
+    }
+    mj_deleteVFS(&vfs);
   }
-  mj_deleteVFS(vfs.get());
   if (!m) throw Error(name + ": " + error);
   return ModelPtr(m);
 }
