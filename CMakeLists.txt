@@ -40,7 +40,7 @@ find_package(CLI11 REQUIRED)  # the CLI only
 # One library per layer; each sees only its own headers and those of the layers it links
 # (docs/ARCHITECTURE.md draws the graph). The GA, CTRNN and genome layers link no MuJoCo,
 # OSMesa or libpng.
-evodyn_layer(base       LIBS Threads::Threads)
+evodyn_layer(base       LIBS Threads::Threads nlohmann_json::nlohmann_json)
 evodyn_build_info(evodyn_base)
 evodyn_layer(config     DEPENDS base LIBS nlohmann_json::nlohmann_json PRIVATE_LIBS PkgConfig::TOMLPP)
 evodyn_layer(genome     DEPENDS base)

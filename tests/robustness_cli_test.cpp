@@ -216,6 +216,12 @@ TEST_F(Robustness, BadCheckpointsAreRefusedNamingTheFile) {
       {"mismatching config", edited([](json& j) { j["config"]["encoding.bits_per_parameter"] = 8; }), "GA state"},
       {"invalid config", edited([](json& j) { j["config"]["ga.population_size"] = -3; }), "ga.population_size"},
       {"number too large for a double", "{\"format\": \"evodyn-checkpoint\", \"seconds\": 4.8e999}", "number overflow"},
+      // A float beyond any integer where an integer belongs was cast unchecked (found by checkpoint_fuzz).
+      {"float for an integer key", edited([](json& j) { j["config"]["ga.population_size"] = 3e49; }),
+       "ga.population_size: must be an integer"},
+      {"float for a generation", edited([](json& j) { j["lineage"][0]["generation"] = 3e49; }), "corrupt"},
+      {"float for the GA's trials", edited([](json& j) { j["ga"]["trials"] = -3e49; }), "GA state"},
+      {"integer beyond int64", edited([](json& j) { j["ga"]["generation"] = 18446744073709551615u; }), "GA state"},
   };
   const std::string log = evodyn::read_file(dir / "log.csv");
   for (const auto& [label, bad, what] : cases) {

@@ -6,6 +6,7 @@
 #include <toml++/toml.h>
 
 #include "evodyn/base/error.hpp"
+#include "evodyn/base/json_integer.hpp"
 
 namespace evodyn {
 namespace {
@@ -178,7 +179,7 @@ Config Config::from_json(const nlohmann::json& j, const std::string& source, con
       Value value;
       switch (spec->type) {
         case ValueType::Bool: value = node.get<bool>(); break;
-        case ValueType::Int: value = node.get<std::int64_t>(); break;
+        case ValueType::Int: value = json_integer<std::int64_t>(node); break;
         case ValueType::Double: value = node.get<double>(); break;
         case ValueType::String: value = node.get<std::string>(); break;
         case ValueType::DoubleList: value = node.get<std::vector<double>>(); break;

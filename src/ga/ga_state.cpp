@@ -5,6 +5,7 @@
 #include <string>
 
 #include "evodyn/base/error.hpp"
+#include "evodyn/base/json_integer.hpp"
 #include "evodyn/ga/genetic_algorithm.hpp"
 
 namespace evodyn {
@@ -65,7 +66,7 @@ std::vector<SavedStructure> structures_from_json(const json& j, const Encoding& 
     entry.parameters = s.at("parameters").get<std::vector<double>>();
     entry.intervals = intervals_from_json(s.at("intervals"), encoding.param_count(), what);
     entry.error = s.at("fitness").get<double>();
-    entry.generation = s.at("generation").get<std::int64_t>();
+    entry.generation = json_integer<std::int64_t>(s.at("generation"));
     structures.push_back(std::move(entry));
   }
   return structures;
@@ -80,17 +81,17 @@ json stats_to_json(const GenerationStats& s) {
 
 GenerationStats stats_from_json(const json& j) {
   GenerationStats s;
-  s.generation = j.at("generation").get<std::int64_t>();
-  s.trials = j.at("trials").get<std::int64_t>();
-  s.evaluated = j.at("evaluated").get<std::int64_t>();
+  s.generation = json_integer<std::int64_t>(j.at("generation"));
+  s.trials = json_integer<std::int64_t>(j.at("trials"));
+  s.evaluated = json_integer<std::int64_t>(j.at("evaluated"));
   s.best = j.at("best").get<double>();
   s.mean = j.at("mean").get<double>();
   s.std = j.at("std").get<double>();
   s.best_ever = j.at("best_ever").get<double>();
   s.bias = j.at("bias").get<double>();
-  s.converged = j.at("converged").get<std::int64_t>();
-  s.dpe_zooms = j.at("dpe_zooms").get<std::int64_t>();
-  s.diverged = j.at("diverged").get<std::int64_t>();
+  s.converged = json_integer<std::int64_t>(j.at("converged"));
+  s.dpe_zooms = json_integer<std::int64_t>(j.at("dpe_zooms"));
+  s.diverged = json_integer<std::int64_t>(j.at("diverged"));
   return s;
 }
 
@@ -155,10 +156,10 @@ void GeneticAlgorithm::restore_state(const nlohmann::json& state) {
     const GenerationStats stats = stats_from_json(state.at("stats"));
 
     // Everything parsed: commit at once, so a bad state leaves the GA untouched.
-    generation_ = state.at("generation").get<std::int64_t>();
-    trials_ = state.at("trials").get<std::int64_t>();
-    gens_without_eval_ = state.at("gens_without_eval").get<std::int64_t>();
-    dpe_zoom_count_ = state.at("dpe_zoom_count").get<std::int64_t>();
+    generation_ = json_integer<std::int64_t>(state.at("generation"));
+    trials_ = json_integer<std::int64_t>(state.at("trials"));
+    gens_without_eval_ = json_integer<std::int64_t>(state.at("gens_without_eval"));
+    dpe_zoom_count_ = json_integer<std::int64_t>(state.at("dpe_zoom_count"));
     rng_.set_state(words);
     for (std::size_t i = 0; i < n; ++i) population_[i] = restored[i];
     errors_ = std::move(errors);

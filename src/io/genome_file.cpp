@@ -2,6 +2,7 @@
 
 #include "evodyn/base/read_file.hpp"
 #include "evodyn/base/error.hpp"
+#include "evodyn/base/json_integer.hpp"
 #include "evodyn/config/json_text.hpp"
 
 namespace evodyn {
@@ -40,7 +41,7 @@ GenomeRecord parse_genome(const nlohmann::json& j, const std::string& source, co
   try {
     r.parameters = j["parameters"].get<std::vector<double>>();
     if (j.contains("fitness")) r.error = j["fitness"].get<double>();
-    if (j.contains("generation")) r.generation = j["generation"].get<std::int64_t>();
+    if (j.contains("generation")) r.generation = json_integer<std::int64_t>(j["generation"]);
     if (j.contains("parameter_names")) r.names = j["parameter_names"].get<std::vector<std::string>>();
     if (j.contains("bits")) {
       for (char c : j["bits"].get<std::string>()) {
@@ -53,7 +54,7 @@ GenomeRecord parse_genome(const nlohmann::json& j, const std::string& source, co
     if (j.contains("rescored")) {
       r.rescored_mean = j["rescored"].at("mean").get<double>();
       r.rescored_std = j["rescored"].at("std").get<double>();
-      r.rescore_draws = j["rescored"].at("draws").get<std::int64_t>();
+      r.rescore_draws = json_integer<std::int64_t>(j["rescored"].at("draws"));
     }
   } catch (const nlohmann::json::exception& e) {
     return fail(std::string("malformed field: ") + e.what());

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "evodyn/base/error.hpp"
+#include "evodyn/base/json_integer.hpp"
 #include "evodyn/base/stop_request.hpp"
 #include "evodyn/config/config_toml.hpp"
 #include "evodyn/eval/evaluator.hpp"
@@ -273,15 +274,15 @@ RunSummary summary_of_finished(const Checkpoint& c, const fs::path& dir, const f
   try {
     const nlohmann::json& r = c.result;
     s.stop_reason = r.at("stop_reason").get<std::string>();
-    s.generations = r.at("generations").get<std::int64_t>();
-    s.trials = r.at("trials").get<std::int64_t>();
+    s.generations = json_integer<std::int64_t>(r.at("generations"));
+    s.trials = json_integer<std::int64_t>(r.at("trials"));
     s.seconds = r.at("seconds").get<double>();
     s.selected_error = r.at("best").at("selected_fitness").get<double>();
     s.chosen_rank = r.at("best").value("chosen_rank", std::int64_t{0});
     if (const auto& rescored = r.at("best").at("rescored"); !rescored.is_null()) {
       s.rescored_mean = rescored.at("mean").get<double>();
       s.rescored_std = rescored.at("std").get<double>();
-      s.rescore_draws = rescored.at("draws").get<std::int64_t>();
+      s.rescore_draws = json_integer<std::int64_t>(rescored.at("draws"));
     }
   } catch (const nlohmann::json::exception& e) {
     throw Error(source.string() + ": corrupt checkpoint: result: " + e.what());

@@ -1,5 +1,6 @@
 #include "evodyn/run/lineage.hpp"
 
+#include "evodyn/base/json_integer.hpp"
 #include "evodyn/base/number_format.hpp"
 
 namespace evodyn {
@@ -26,7 +27,7 @@ nlohmann::json to_json(const std::vector<LineageEntry>& lineage) {
 std::vector<LineageEntry> lineage_from_json(const nlohmann::json& j) {
   std::vector<LineageEntry> lineage;
   for (const auto& e : j.get_ref<const nlohmann::json::array_t&>())
-    lineage.push_back({e.at("generation").get<std::int64_t>(), e.at("error").get<double>(),
+    lineage.push_back({json_integer<std::int64_t>(e.at("generation")), e.at("error").get<double>(),
                        e.at("parameters").get<std::vector<double>>()});
   return lineage;
 }

@@ -1,5 +1,6 @@
 #include "evodyn/run/run_log.hpp"
 
+#include "evodyn/base/json_integer.hpp"
 #include "evodyn/base/number_format.hpp"
 
 namespace evodyn {
@@ -62,17 +63,17 @@ std::vector<LogRow> log_rows_from_json(const nlohmann::json& j) {
   for (const auto& r : j) {
     LogRow row;
     GenerationStats& s = row.stats;
-    s.generation = r.at(0).get<std::int64_t>();
-    s.trials = r.at(1).get<std::int64_t>();
-    s.evaluated = r.at(2).get<std::int64_t>();
+    s.generation = json_integer<std::int64_t>(r.at(0));
+    s.trials = json_integer<std::int64_t>(r.at(1));
+    s.evaluated = json_integer<std::int64_t>(r.at(2));
     s.best = r.at(3).get<double>();
     s.mean = r.at(4).get<double>();
     s.std = r.at(5).get<double>();
     s.best_ever = r.at(6).get<double>();
     s.bias = r.at(7).get<double>();
-    s.converged = r.at(8).get<std::int64_t>();
-    s.dpe_zooms = r.at(9).get<std::int64_t>();
-    s.diverged = r.at(10).get<std::int64_t>();
+    s.converged = json_integer<std::int64_t>(r.at(8));
+    s.dpe_zooms = json_integer<std::int64_t>(r.at(9));
+    s.diverged = json_integer<std::int64_t>(r.at(10));
     row.seconds = r.at(11).get<double>();
     rows.push_back(row);
   }
@@ -92,8 +93,8 @@ std::vector<DpeZoom> zooms_from_json(const nlohmann::json& j) {
   std::vector<DpeZoom> zooms;
   for (const auto& z : j) {
     DpeZoom zoom;
-    zoom.generation = z.at("generation").get<std::int64_t>();
-    zoom.parameter = z.at("parameter").get<std::size_t>();
+    zoom.generation = json_integer<std::int64_t>(z.at("generation"));
+    zoom.parameter = json_integer<std::size_t>(z.at("parameter"));
     zoom.name = z.at("name").get<std::string>();
     zoom.half = z.at("half").get<std::string>().at(0);
     zoom.before = {z.at("before").at(0).get<double>(), z.at("before").at(1).get<double>()};
