@@ -12,6 +12,7 @@ co-evolved walker on its body.
         [--population 500] [--trials 40000] [--out runs/coevolution] [--figures docs/figures]
 
 The Appendix budget: --config configs/walker_reflexive.toml --trials 100000 --out runs/coevolution-appendix.
+Other gene ranges: --range hip_spacing=[8,24] --out runs/coevolution-wide.
 Figures are named after the --out folder (coevolution_genes.png, coevolution_outcomes.png).
 
 The rule, fixed before seeds 2-5 were run (seed 1 had been seen): a run is a stable tripod when at
@@ -49,6 +50,8 @@ def arguments():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--config", default="configs/walker_quick.toml", help="the hexapod experiment of both arms")
     p.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5])
+    p.add_argument("--range", action="append", default=[], metavar="FEATURE=[LO,HI]",
+                   help=f"another range for a gene ({', '.join(GENE_RANGES)}), e.g. hip_spacing=[8,24]")
     p.add_argument("--population", type=int, default=500)
     p.add_argument("--trials", type=int, default=40000)
     p.add_argument("--walks", type=int, default=20)
@@ -57,7 +60,14 @@ def arguments():
     p.add_argument("--out", default="runs/coevolution")
     p.add_argument("--figures", default="docs/figures")
     p.add_argument("--evodyn", default="build/bin/evodyn")
-    return p.parse_args()
+    a = p.parse_args()
+    a.ranges = dict(GENE_RANGES)
+    for assignment in a.range:
+        feature, _, bounds = assignment.partition("=")
+        if feature not in GENE_RANGES or not bounds:
+            p.error(f"--range {assignment}: expected FEATURE=[LO,HI] with FEATURE one of {', '.join(GENE_RANGES)}")
+        a.ranges[feature] = bounds
+    return a
 
 
 def lineage_genes(folder):
@@ -143,7 +153,7 @@ def main():
     figures = REPO / a.figures
     figures.mkdir(parents=True, exist_ok=True)
     budget = (f"ga.population_size={a.population}", f"ga.total_trials={a.trials}")
-    genes = tuple(f"body.genes.{feature}={bounds}" for feature, bounds in GENE_RANGES.items())
+    genes = tuple(f"body.genes.{feature}={bounds}" for feature, bounds in a.ranges.items())
     out = REPO / a.out
     for seed in a.seeds:
         for arm in ARMS:
