@@ -16,12 +16,15 @@
 #            tripod's triangle holds the centre of mass over the leg's whole range (a foot reaches
 #            15 sin 30 = 7.5 fore and aft; the triangle L1 R2 L3 holds it while the feet are less
 #            than half the spacing from their hips)
+#   wide     the hips 22 apart (added after the co-evolution of docs/COEVOLUTION.md, left free up to
+#            24, drove the spacing to 22-23 in every run): one tripod's triangle holds the centre
+#            of mass with 3.5 to spare at either end of the stroke, so a sloppy switch still stands
 #   sensor   the shipped body, the controller's angle sensor read as Beer's code reads it: 5 at the
 #            limit pi/6 (task.angle_input_scale = 9.5493) rather than in radians
 #   nodpe    the shipped body evolved without Dynamic Parameter Encoding (ga.dpe = false): no zoom
 #            can fix the sign of a coupling weight before the legs' coordination is selected
 #
-#   SEEDS="1 2 3 4" VARIANTS="beer shipped swing spacing decay sensor nodpe" CONFIG=configs/walker_quick.toml \
+#   SEEDS="1 2 3 4" VARIANTS="beer shipped swing spacing wide decay sensor nodpe" CONFIG=configs/walker_quick.toml \
 #     OUT=experiments/runs/body_variants bash experiments/walker_body_variants.sh
 # Resumable: finished runs are kept, unfinished ones resume from their checkpoints.
 set -euo pipefail
@@ -30,7 +33,7 @@ EVODYN=${EVODYN:-build/bin/evodyn}
 OUT=${OUT:-runs/body_variants}
 CONFIG=${CONFIG:-configs/walker_quick.toml}
 SEEDS=${SEEDS:-"1 2 3 4"}
-VARIANTS=${VARIANTS:-"beer shipped swing spacing decay sensor nodpe"}
+VARIANTS=${VARIANTS:-"beer shipped swing spacing wide decay sensor nodpe"}
 THREADS=${THREADS:-2}
 WALK=${WALK:-220}
 WALKS=${WALKS:-20}
@@ -42,6 +45,7 @@ body_options() {
     beer) echo "--stance-force 0.05 --swing-acceleration 0.025 --swing-speed 0 --velocity-decay 0" ;;
     swing) echo "--swing-acceleration 0.025 --swing-speed 0" ;;
     spacing) echo "--hip-spacing 16" ;;
+    wide) echo "--hip-spacing 22" ;;
     decay) echo "--velocity-decay 0.5" ;;
     *) echo "unknown variant $1" >&2; exit 1 ;;
   esac

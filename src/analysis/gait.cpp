@@ -6,6 +6,7 @@
 #include <span>
 
 #include "evodyn/base/error.hpp"
+#include "evodyn/base/json_integer.hpp"
 
 namespace evodyn {
 namespace {
@@ -244,8 +245,14 @@ nlohmann::json gait_to_json(const GaitSummary& summary) {
 }
 
 GaitSummary gait_from_json(const nlohmann::json& j, const std::string& source) {
-  auto optional = [](const nlohmann::json& value, auto type) {
-    return value.is_null() ? std::optional<decltype(type)>() : std::optional(value.get<decltype(type)>());
+  auto read = [](const nlohmann::json& value, auto type) {
+    if constexpr (std::integral<decltype(type)> && !std::same_as<decltype(type), bool>)
+      return json_integer<decltype(type)>(value);
+    else
+      return value.get<decltype(type)>();
+  };
+  auto optional = [&](const nlohmann::json& value, auto type) {
+    return value.is_null() ? std::optional<decltype(type)>() : std::optional(read(value, type));
   };
   try {
     GaitSummary s;
@@ -261,7 +268,7 @@ GaitSummary gait_from_json(const nlohmann::json& j, const std::string& source) {
     s.stable_fraction = optional(j.at("stable_fraction"), double{});
     s.falls = optional(j.at("falls"), int{});
     for (const auto& [label, leg] : j.at("legs").items())
-      s.legs.push_back({label, leg.at("swing_onsets").get<int>(), leg.at("step_frequency").get<double>(),
+      s.legs.push_back({label, json_integer<int>(leg.at("swing_onsets")), leg.at("step_frequency").get<double>(),
                         leg.at("duty_factor").get<double>(), optional(leg.at("phase"), double{}),
                         optional(leg.at("phase_spread"), double{})});
     return s;

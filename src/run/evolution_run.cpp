@@ -278,7 +278,8 @@ RunSummary summary_of_finished(const Checkpoint& c, const fs::path& dir, const f
     s.trials = json_integer<std::int64_t>(r.at("trials"));
     s.seconds = r.at("seconds").get<double>();
     s.selected_error = r.at("best").at("selected_fitness").get<double>();
-    s.chosen_rank = r.at("best").value("chosen_rank", std::int64_t{0});
+    if (const auto& best = r.at("best"); best.contains("chosen_rank"))
+      s.chosen_rank = json_integer<std::int64_t>(best.at("chosen_rank"));
     if (const auto& rescored = r.at("best").at("rescored"); !rescored.is_null()) {
       s.rescored_mean = rescored.at("mean").get<double>();
       s.rescored_std = rescored.at("std").get<double>();
