@@ -4,6 +4,7 @@
 
 #include "evodyn/base/error.hpp"
 #include "evodyn/body/body_genes.hpp"
+#include "evodyn/body/insect_features.hpp"
 #include "evodyn/config/config_toml.hpp"
 #include "support/body_gene_configs.hpp"
 
@@ -12,7 +13,8 @@ namespace {
 
 std::string error_of(const std::string& genes) {
   try {
-    BodyGenes::from_config(testing::config_from_toml("[task]\nname = \"walker\"\n[body.genes]\n" + genes, "x.toml"));
+    BodyGenes::from_config(testing::config_from_toml("[task]\nname = \"walker\"\n[body.genes]\n" + genes, "x.toml"),
+                           insect_feature_table());
   } catch (const Error& e) {
     return e.what();
   }
@@ -20,7 +22,7 @@ std::string error_of(const std::string& genes) {
 }
 
 TEST(BodyGenesConfig, ReadsTheDeclaredRangesInTheFeaturesOrder) {
-  const BodyGenes genes = BodyGenes::from_config(testing::walker_with_body_genes());
+  const BodyGenes genes = BodyGenes::from_config(testing::walker_with_body_genes(), insect_feature_table());
   ASSERT_EQ(genes.size(), 3u);
   // The file names hip_range first; the genome's order is the features' (leg length, spacing, range).
   EXPECT_EQ(genes.genes()[0].key(), "body.genes.leg_length");
@@ -28,7 +30,7 @@ TEST(BodyGenesConfig, ReadsTheDeclaredRangesInTheFeaturesOrder) {
   EXPECT_EQ(genes.genes()[2].key(), "body.genes.hip_range");
   EXPECT_EQ(genes.genes()[0].range, (Interval{10.0, 20.0}));
   EXPECT_EQ(genes.genes()[2].range, (Interval{0.3, 0.7}));
-  const InsectVariation variation = genes.variation(std::vector<double>{12.5, 9.0, 0.5});
+  const InsectVariation variation = insect_variation(genes, std::vector<double>{12.5, 9.0, 0.5});
   EXPECT_EQ(variation.leg_length, 12.5);
   EXPECT_EQ(variation.hip_spacing, 9.0);
   EXPECT_EQ(variation.hip_range, 0.5);
@@ -52,7 +54,7 @@ TEST(BodyGenesConfig, BadDeclarationsAreOneLineNamingTheFileAndTheKey) {
 
 TEST(BodyGenesConfig, AConfigWithoutGenesSavesAsBefore) {
   const Config plain = testing::defaults("walker");
-  EXPECT_TRUE(BodyGenes::from_config(plain).empty());
+  EXPECT_TRUE(BodyGenes::from_config(plain, insect_feature_table()).empty());
   const nlohmann::json saved = plain.to_json();
   for (const auto& [key, value] : saved.items()) EXPECT_NE(key.rfind("body.", 0), 0u) << key;
   EXPECT_EQ(config_to_toml(plain).find("[body]"), std::string::npos);

@@ -5,20 +5,21 @@
 
 namespace evodyn {
 
-void BodyGenes::declare_keys(Schema& schema) {
-  for (const auto& feature : insect_features()) {
-    KeySpec spec{"body.genes." + feature.name, ValueType::DoubleList, std::vector<double>{},
-                 "Body gene [lo, hi]: evolve this feature of the MJCF with the controller (evodyn body's " +
-                     feature.option + "); [] (the default): the MJCF's own"};
+void BodyGenes::declare_keys(Schema& schema, const BodyFeatureTable& table) {
+  for (const BodyFeature* feature : table) {
+    KeySpec spec{"body.genes." + feature->name, ValueType::DoubleList, std::vector<double>{},
+                 "Body gene [lo, hi]: evolve this feature of the MJCF with the controller (" + feature->meaning +
+                     "); [] (the default): the MJCF's own"};
     spec.omitted_at_default = true;
     schema.add(std::move(spec));
   }
 }
 
-BodyGenes BodyGenes::from_config(const Config& config) {
+BodyGenes BodyGenes::from_config(const Config& config, const BodyFeatureTable& table) {
   BodyGenes declared;
-  std::string all_legs;  // the key of a leg_length gene, which per-segment genes would contradict
-  for (const auto& feature : insect_features()) {
+  declared.table_ = &table;
+  for (std::size_t index = 0; index < table.size(); ++index) {
+    const BodyFeature& feature = *table[index];
     const std::string key = "body.genes." + feature.name;
     if (!config.schema().find(key)) continue;
     const auto& range = config.get_list(key);
@@ -29,12 +30,17 @@ BodyGenes BodyGenes::from_config(const Config& config) {
     for (const double end : range)
       if (const std::string problem = feature_value_problem(feature, end); !problem.empty())
         throw Error(where + problem);
-    if (feature.name == "leg_length") all_legs = key;
-    else if (!all_legs.empty() && feature.name.rfind("leg_length_", 0) == 0)
-      throw Error(where + "conflicts with " + all_legs + " (one gene for every leg, or one per segment)");
-    declared.genes_.push_back({&feature, {range[0], range[1]}});
+    for (const BodyGene& earlier : declared.genes_)
+      if (earlier.feature->name == feature.excludes)
+        throw Error(where + "conflicts with " + earlier.key() + " (" + feature.excludes_reason + ")");
+    declared.genes_.push_back({&feature, index, {range[0], range[1]}});
   }
   return declared;
+}
+
+const BodyFeatureTable& BodyGenes::table() const {
+  static const BodyFeatureTable none;
+  return table_ ? *table_ : none;
 }
 
 std::vector<ParamSpec> BodyGenes::parameters() const {
@@ -43,13 +49,24 @@ std::vector<ParamSpec> BodyGenes::parameters() const {
   return specs;
 }
 
-InsectVariation BodyGenes::variation(std::span<const double> values) const {
+void BodyGenes::for_each(std::span<const double> values,
+                         const std::function<void(const BodyGene&, double)>& visit) const {
   if (values.size() != genes_.size())
     throw Error("body genes: got " + std::to_string(values.size()) + " values for " + std::to_string(genes_.size()) +
                 " genes");
-  InsectVariation variation;
-  for (std::size_t g = 0; g < genes_.size(); ++g) genes_[g].feature->set(variation, values[g]);
-  return variation;
+  for (std::size_t g = 0; g < genes_.size(); ++g) visit(genes_[g], values[g]);
+}
+
+void BodyGenes::check_range_ends(const std::string& config_source,
+                                 const std::function<void(const BodyGene&, double)>& build) const {
+  for (const BodyGene& gene : genes_)
+    for (const double end : {gene.range.lo, gene.range.hi}) {
+      try {
+        build(gene, end);
+      } catch (const Error& e) {
+        throw Error(config_source + ": " + gene.key() + ": the body at " + format_shortest(end) + " fails: " + e.what());
+      }
+    }
 }
 
 std::string BodyGenes::describe(std::span<const double> values) const {

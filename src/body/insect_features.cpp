@@ -1,9 +1,8 @@
 #include "evodyn/body/insect_features.hpp"
 
-#include <cmath>
 #include <numbers>
 
-#include "evodyn/base/number_format.hpp"
+#include "evodyn/base/error.hpp"
 
 namespace evodyn {
 namespace {
@@ -14,6 +13,7 @@ InsectFeature field_feature(const char* name, const char* option, Field field, b
   InsectFeature f;
   f.name = name;
   f.option = option;
+  f.meaning = std::string("evodyn body's ") + option;
   f.zero_allowed = zero_allowed;
   f.set = [field](InsectVariation& v, double value) { v.*field = value; };
   f.get = [field](const InsectVariation& v) { return v.*field; };
@@ -24,6 +24,10 @@ InsectFeature segment_length_feature(int segment) {
   InsectFeature f;
   f.name = "leg_length_" + std::to_string(segment);
   f.option = "leg length of segment " + std::to_string(segment);
+  f.meaning = "evodyn body's " + f.option;
+  // One gene for all legs and one for some of them would set the same lengths twice.
+  f.excludes = "leg_length";
+  f.excludes_reason = "one gene for every leg, or one per segment";
   f.set = [segment](InsectVariation& v, double value) { v.segment_leg_length[segment] = value; };
   f.get = [segment](const InsectVariation& v) -> std::optional<double> {
     const auto it = v.segment_leg_length.find(segment);
@@ -65,13 +69,20 @@ const InsectFeature* find_insect_feature(const std::string& name) {
   return nullptr;
 }
 
-std::string feature_value_problem(const InsectFeature& feature, double value) {
-  const bool in_range = std::isfinite(value) && (feature.zero_allowed ? value >= 0.0 : value > 0.0);
-  if (!in_range)
-    return std::string(feature.zero_allowed ? "must be zero or a positive number" : "must be a positive number") +
-           ", got " + format_shortest(value);
-  if (feature.max && value > *feature.max) return feature.max_meaning + ", got " + format_shortest(value);
-  return {};
+const BodyFeatureTable& insect_feature_table() {
+  static const BodyFeatureTable table = [] {
+    BodyFeatureTable features;
+    for (const auto& feature : insect_features()) features.push_back(&feature);
+    return features;
+  }();
+  return table;
+}
+
+InsectVariation insect_variation(const BodyGenes& genes, std::span<const double> values) {
+  if (&genes.table() != &insect_feature_table()) throw Error("body genes: not the genes of an insect");
+  InsectVariation variation;
+  genes.for_each(values, [&](const BodyGene& gene, double value) { insect_features().at(gene.index).set(variation, value); });
+  return variation;
 }
 
 }  // namespace evodyn

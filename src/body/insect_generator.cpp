@@ -8,11 +8,11 @@
 #include <cmath>
 #include <map>
 #include <set>
-#include <sstream>
 #include <vector>
 
 #include "evodyn/base/error.hpp"
 #include "evodyn/base/number_format.hpp"
+#include "mjcf_edit.hpp"
 
 namespace evodyn {
 namespace {
@@ -20,6 +20,10 @@ namespace {
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 using tinyxml2::XMLNode;
+using mjcf_edit::describe;
+using mjcf_edit::find_named;
+using mjcf_edit::numbers_of;
+using mjcf_edit::set_numbers;
 
 constexpr char kSides[] = {'L', 'R'};
 
@@ -36,11 +40,6 @@ std::string leg_label_of(const char* value) {
   for (std::size_t i = 1; i < label.size(); ++i)
     if (!std::isdigit(static_cast<unsigned char>(label[i]))) return {};
   return label;
-}
-
-std::string describe(const XMLElement* element) {
-  const char* name = element->Attribute("name");
-  return std::string("<") + element->Name() + (name ? std::string(" name=\"") + name + "\"" : "") + ">";
 }
 
 // The one leg an element's own attributes name, "" for none.
@@ -97,14 +96,6 @@ void find_leg_blocks(XMLElement* parent, const std::string& source, std::vector<
   if (!block.members.empty()) blocks.push_back(block);
 }
 
-XMLElement* find_named(XMLElement* root, const char* tag, const std::string& name) {
-  for (auto* child = root->FirstChildElement(); child; child = child->NextSiblingElement()) {
-    if (std::string(child->Name()) == tag && child->Attribute("name", name.c_str())) return child;
-    if (auto* found = find_named(child, tag, name)) return found;
-  }
-  return nullptr;
-}
-
 // Whether any body below `root` is a leg of `side` (leg_L2, ...), the first or not.
 bool has_legs_on(const XMLElement* root, char side) {
   for (auto* child = root->FirstChildElement(); child; child = child->NextSiblingElement()) {
@@ -115,29 +106,6 @@ bool has_legs_on(const XMLElement* root, char side) {
     if (has_legs_on(child, side)) return true;
   }
   return false;
-}
-
-std::vector<double> numbers_of(const XMLElement* element, const char* attribute, std::size_t count,
-                               const std::string& source) {
-  const char* text = element->Attribute(attribute);
-  std::vector<double> values;
-  if (text) {
-    std::istringstream in(text);
-    for (double v; in >> v;) values.push_back(v);
-    if (!in.eof()) values.clear();
-  }
-  if (values.size() != count)
-    throw Error(source + ": " + describe(element) + " needs " + attribute + " with " + std::to_string(count) + " numbers");
-  return values;
-}
-
-void set_numbers(XMLElement* element, const char* attribute, const std::vector<double>& values) {
-  std::string text;
-  for (const double v : values) {
-    if (!text.empty()) text += ' ';
-    text += format_shortest(v);
-  }
-  element->SetAttribute(attribute, text.c_str());
 }
 
 class Generator {

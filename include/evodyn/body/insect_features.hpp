@@ -4,19 +4,18 @@
 // table, so that an option and a gene of the same feature accept the same values.
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "evodyn/body/body_feature.hpp"
+#include "evodyn/body/body_genes.hpp"
 #include "evodyn/body/insect_generator.hpp"
 
 namespace evodyn {
 
-struct InsectFeature {
-  std::string name;    // as a body gene names it: leg_length, leg_length_2, hip_range, ...
+struct InsectFeature : BodyFeature {
   std::string option;  // as errors about an InsectVariation name it: evodyn body's option
-  bool zero_allowed = false;    // values are positive, or also zero
-  std::optional<double> max;    // and at most this, when set
-  std::string max_meaning;      // what the maximum is, for errors
   std::function<void(InsectVariation&, double)> set;
   std::function<std::optional<double>(const InsectVariation&)> get;
 };
@@ -24,9 +23,11 @@ struct InsectFeature {
 // Every numeric feature, in the order evodyn body documents its options; per-segment leg lengths
 // (leg_length_1 for the front segment ... leg_length_5) follow leg_length.
 const std::vector<InsectFeature>& insect_features();
+// The same features as the table body genes of a leg or walker experiment name.
+const BodyFeatureTable& insect_feature_table();
 // The feature of that name, or null.
 const InsectFeature* find_insect_feature(const std::string& name);
-// Why `value` cannot be the feature's value ("must be a positive number, got -1"), or empty.
-std::string feature_value_problem(const InsectFeature& feature, double value);
+// The variation that decoded values of genes of insect_feature_table() make (one per gene, in order).
+InsectVariation insect_variation(const BodyGenes& genes, std::span<const double> values);
 
 }  // namespace evodyn

@@ -1,10 +1,9 @@
 #include "evodyn/tasks/walker/genome_bodies.hpp"
 
 #include <algorithm>
-#include <chrono>
 
-#include "evodyn/base/number_format.hpp"
 #include "evodyn/base/read_file.hpp"
+#include "evodyn/body/insect_features.hpp"
 
 namespace evodyn {
 namespace {
@@ -35,20 +34,16 @@ void GenomeBodies::check_against_template(const InsectLayout& template_layout, c
       throw Error(where + model_path_ + " has " + std::to_string(segments) + " segments of legs");
     if (name == "hip_spacing" && segments < 2)
       throw Error(where + model_path_ + " has one segment of legs: no spacing between segments to evolve");
-    for (const double end : {gene.range.lo, gene.range.hi}) {
-      InsectVariation variation;
-      gene.feature->set(variation, end);
-      try {
-        compile_insect(generate_insect(template_xml_, model_path_, variation), model_path_, template_file_);
-      } catch (const Error& e) {
-        throw Error(where + "the body at " + format_shortest(end) + " fails: " + e.what());
-      }
-    }
   }
+  genes_.check_range_ends(config_source, [&](const BodyGene& gene, double end) {
+    InsectVariation variation;
+    insect_features().at(gene.index).set(variation, end);
+    compile_insect(generate_insect(template_xml_, model_path_, variation), model_path_, template_file_);
+  });
 }
 
 std::string GenomeBodies::xml(std::span<const double> gene_values) const {
-  return generate_insect(template_xml_, model_path_, genes_.variation(gene_values));
+  return generate_insect(template_xml_, model_path_, insect_variation(genes_, gene_values));
 }
 
 VariedInsect GenomeBodies::checked_insect(std::span<const double> gene_values, const std::string& name) const {
@@ -58,32 +53,13 @@ VariedInsect GenomeBodies::checked_insect(std::span<const double> gene_values, c
 }
 
 std::shared_ptr<const GenomeBody> GenomeBodies::body(std::span<const double> gene_values) const {
-  return cache_.get(std::vector<double>(gene_values.begin(), gene_values.end()),
-                    [this](const std::vector<double>& values) { return build(values); });
-}
-
-std::shared_ptr<const GenomeBody> GenomeBodies::build(const std::vector<double>& gene_values) const {
-  const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] {
-    const auto spent = std::chrono::steady_clock::now() - start;
-    build_nanoseconds_ += static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(spent).count());
-  };
-  const std::string name = model_path_ + " with body genes " + genes_.describe(gene_values);
-  try {
-    CompiledInsect insect = compile_insect(xml(gene_values), name, template_file_);
-    auto body = std::make_shared<GenomeBody>(GenomeBody{SharedModel(std::move(insect.model)), std::move(insect.layout)});
-    elapsed();
-    return body;
-  } catch (const Error& e) {
-    elapsed();
-    const std::string what = e.what();
-    throw EpisodeDiverged(what.rfind(name, 0) == 0 ? what : name + ": " + what);
-  }
-}
-
-BodyBuildCounts GenomeBodies::counts() const {
-  const auto cached = cache_.counts();
-  return {cached.misses, cached.hits, static_cast<double>(build_nanoseconds_.load()) * 1e-9};
+  return cache_.get(
+      gene_values,
+      [this](const std::vector<double>& values) { return model_path_ + " with body genes " + genes_.describe(values); },
+      [this](const std::vector<double>& values, const std::string& name) {
+        CompiledInsect insect = compile_insect(xml(values), name, template_file_);
+        return GenomeBody{SharedModel(std::move(insect.model)), std::move(insect.layout)};
+      });
 }
 
 }  // namespace evodyn

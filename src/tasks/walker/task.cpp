@@ -1,9 +1,9 @@
 #include "evodyn/tasks/walker/task.hpp"
 
-#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "evodyn/base/read_file.hpp"
+#include "evodyn/body/insect_features.hpp"
 #include "evodyn/config/json_text.hpp"
 
 namespace evodyn {
@@ -34,7 +34,7 @@ void declare_keys(Schema& s, const char* model, bool coupled) {
   if (coupled)
     s.add({"task.leg_controller", T::String, std::string(),
            "Modular evolution: a 'leg' genome file (best.json) copied to every leg; only the 10 couplings evolve"});
-  BodyGenes::declare_keys(s);
+  BodyGenes::declare_keys(s, insect_feature_table());
 }
 
 // The evolved parameters of a "leg" genome file, checked against the leg architecture.
@@ -68,7 +68,7 @@ std::vector<ParamSpec> locomotion_parameters(const Config& config, bool coupled)
     const auto coupling = coupling_parameters();
     specs.insert(specs.end(), coupling.begin(), coupling.end());
   }
-  const auto genes = BodyGenes::from_config(config).parameters();
+  const auto genes = BodyGenes::from_config(config, insect_feature_table()).parameters();
   specs.insert(specs.end(), genes.begin(), genes.end());
   return specs;
 }
@@ -101,7 +101,7 @@ WalkerModel::WalkerModel(const Config& config, bool coupled)
       max_speed_(layout_.max_speed),
       foot_down_threshold_(custom_numeric(model_.get(), "foot_down_threshold", 0.5)) {
   if (!settings_.leg_controller.empty()) fixed_leg_params_ = read_leg_controller(settings_.leg_controller);
-  if (BodyGenes genes = BodyGenes::from_config(config); !genes.empty())
+  if (BodyGenes genes = BodyGenes::from_config(config, insect_feature_table()); !genes.empty())
     bodies_ = std::make_shared<const GenomeBodies>(std::move(genes), settings_.model, layout_, config.source());
 }
 
@@ -110,18 +110,7 @@ std::span<const double> WalkerModel::body_gene_values(std::span<const double> pa
 }
 
 std::string WalkerModel::progress_note() const {
-  if (!bodies_) return {};
-  const BodyBuildCounts now = bodies_->counts();
-  std::lock_guard lock(note_mutex_);
-  const auto built = now.built - noted_.built, reused = now.reused - noted_.reused;
-  const double seconds = now.build_seconds - noted_.build_seconds;
-  noted_ = now;
-  char text[120];
-  std::snprintf(text, sizeof text, "bodies %llu built, %llu cached (%.1f%%), %.3g s building",
-                static_cast<unsigned long long>(built), static_cast<unsigned long long>(reused),
-                built + reused ? 100.0 * static_cast<double>(reused) / static_cast<double>(built + reused) : 0.0,
-                seconds);
-  return text;
+  return bodies_ ? note_.next(bodies_->counts()) : std::string();
 }
 
 std::unique_ptr<Episode> WalkerModel::start_episode() const { return std::make_unique<WalkerEpisode>(*this); }

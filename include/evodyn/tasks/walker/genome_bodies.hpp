@@ -1,19 +1,17 @@
 #pragma once
-// The bodies of the genomes of an experiment with body genes: the task's MJCF (the template)
-// varied by a genome's decoded genes and compiled in memory. Identical gene values make an
-// identical body, so bodies are cached by their gene values: a converged population compiles
-// nothing. Shared by every episode of a model, and thread-safe.
-#include <atomic>
-#include <cstdint>
+// The bodies of the genomes of a leg or walker experiment with body genes: the task's MJCF (the
+// template) varied by a genome's decoded genes as `evodyn body` varies it, compiled in memory and
+// cached by the gene values (tasks/genome_body_cache.hpp). Shared by every episode of a model,
+// and thread-safe.
 #include <filesystem>
 #include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
-#include "evodyn/base/computed_cache.hpp"
 #include "evodyn/body/body_genes.hpp"
 #include "evodyn/sim/mujoco_model.hpp"
+#include "evodyn/tasks/genome_body_cache.hpp"
 #include "evodyn/tasks/walker/body.hpp"
 #include "evodyn/tasks/walker/varied_insect.hpp"
 
@@ -22,12 +20,6 @@ namespace evodyn {
 struct GenomeBody {
   SharedModel model;
   InsectLayout layout;
-};
-
-struct BodyBuildCounts {
-  std::uint64_t built = 0;   // bodies made (template edit and compilation), failed ones included
-  std::uint64_t reused = 0;  // bodies handed out from the cache
-  double build_seconds = 0;  // spent making them, summed over threads
 };
 
 class GenomeBodies {
@@ -46,10 +38,9 @@ class GenomeBodies {
   // That body compiled, from the cache; EpisodeDiverged naming the genes when it cannot be built
   // (the run gives the genome the worst error and counts it).
   std::shared_ptr<const GenomeBody> body(std::span<const double> gene_values) const;
-  BodyBuildCounts counts() const;
+  BodyBuildCounts counts() const { return cache_.counts(); }
 
  private:
-  std::shared_ptr<const GenomeBody> build(const std::vector<double>& gene_values) const;
   void check_against_template(const InsectLayout& template_layout, const std::string& config_source) const;
 
   BodyGenes genes_;
@@ -58,8 +49,7 @@ class GenomeBodies {
   std::string template_xml_;
   // Bodies of a few generations of a large population: a compiled insect is about 23 kB.
   static constexpr std::size_t kCachedBodies = 1024;
-  mutable ComputedCache<std::vector<double>, GenomeBody> cache_{kCachedBodies};
-  mutable std::atomic<std::uint64_t> build_nanoseconds_{0};
+  GenomeBodyCache<GenomeBody> cache_{kCachedBodies};
 };
 
 }  // namespace evodyn

@@ -7,7 +7,6 @@
 // angles and neuron states; the sensor condition decides whether the leg-angle
 // input is on, forced to zero (central pattern generator), or both (mixed).
 #include <cmath>
-#include <mutex>
 #include <span>
 #include <string>
 #include <vector>
@@ -89,8 +88,7 @@ class WalkerModel final : public TaskModel {
   double max_speed_;
   double foot_down_threshold_;
   std::shared_ptr<const GenomeBodies> bodies_;
-  mutable std::mutex note_mutex_;
-  mutable BodyBuildCounts noted_;  // the counts when progress_note() last ran
+  BodyBuildNote note_;
 
   std::size_t body_gene_count() const { return bodies_ ? bodies_->genes().size() : 0; }
 };
