@@ -1,26 +1,53 @@
 // evodyn body: write a varied insect MJCF (other leg count, lengths, hips, masses,
 // hip range, velocity decay, stance force, swing dynamics) from the shipped insect or another
-// template, or the body a genome with body genes evolved.
+// template, or the body a genome with body genes evolved (a walker's or a chemotaxis agent's).
 #include <iostream>
 
 #include "command.hpp"
 #include "evodyn/experiment/experiment.hpp"
 #include "evodyn/io/atomic_file.hpp"
+#include "evodyn/tasks/chemotaxis/task.hpp"
 #include "evodyn/tasks/walker/task.hpp"
 #include "evodyn/tasks/walker/varied_insect.hpp"
 
 namespace evodyn::cli {
 namespace {
 
-// The body a genome's body genes make from its experiment's MJCF.
-VariedInsect genome_insect(const std::string& path, const std::string& out) {
+struct WrittenBody {
+  std::string xml;
+  std::string summary;  // after "wrote FILE: "
+};
+
+std::string legs_summary(const std::vector<std::string>& legs) {
+  std::string text = std::to_string(legs.size()) + " legs (";
+  for (std::size_t i = 0; i < legs.size(); ++i) text += (i ? " " : "") + legs[i];
+  return text + ")";
+}
+
+std::string no_genes(const std::string& path, const GenomeRecord& genome) {
+  return path + ": the genome has no body genes: its body is task.model = " + genome.config.get_string("task.model");
+}
+
+// The body a genome's body genes make from its experiment's MJCF, checked to load as its task's
+// body: an insect with legs, or a chemotaxis world MuJoCo compiles.
+WrittenBody genome_body(const std::string& path, const std::string& out) {
   const GenomeRecord genome = read_genome(path, tasks());
+  if (genome.config.task_name() == "chemotaxis") {
+    const ChemotaxisModel model(genome.config);
+    const ChemotaxisGenomeBodies* bodies = model.genome_bodies();
+    if (!bodies) throw Error(no_genes(path, genome));
+    const auto values = model.body_gene_values(genome.parameters);
+    const std::string genes = bodies->genes().describe(values);
+    return {bodies->checked_xml(values, out + " (from " + path + ", body genes " + genes + ")"),
+            "chemotaxis agent with " + genes};
+  }
   const auto model = load_walker_model(genome.config);
   const GenomeBodies* bodies = model->genome_bodies();
-  if (!bodies)
-    throw Error(path + ": the genome has no body genes: its body is task.model = " + genome.config.get_string("task.model"));
+  if (!bodies) throw Error(no_genes(path, genome));
   const auto values = model->body_gene_values(genome.parameters);
-  return bodies->checked_insect(values, out + " (from " + path + ", body genes " + bodies->genes().describe(values) + ")");
+  const VariedInsect insect =
+      bodies->checked_insect(values, out + " (from " + path + ", body genes " + bodies->genes().describe(values) + ")");
+  return {insect.xml, legs_summary(insect.legs)};
 }
 
 }  // namespace
@@ -51,16 +78,20 @@ Command body_command() {
                      "A swinging leg's terminal angular speed at full command; 0 = undamped (Beer's code)")};
   CLI::Option* from_genome = app.add_option(
       "--from-genome", o->genome,
-      "A genome file (best.json) evolved with body genes: write the body they make from its experiment's MJCF");
+      "A genome file (best.json) evolved with body genes (walker or chemotaxis): write the body they make from its "
+      "experiment's MJCF");
   for (CLI::Option* option : variation) from_genome->excludes(option);
   app.add_option("--out", o->out, "Output MJCF file")->required();
   return CommandRun([o] {
-    const VariedInsect body =
-        o->genome.empty() ? make_varied_insect(o->from, o->variation, o->out) : genome_insect(o->genome, o->out);
+    WrittenBody body;
+    if (o->genome.empty()) {
+      VariedInsect insect = make_varied_insect(o->from, o->variation, o->out);
+      body = {std::move(insect.xml), legs_summary(insect.legs)};
+    } else {
+      body = genome_body(o->genome, o->out);
+    }
     write_file_atomically(o->out, body.xml);
-    std::cout << "wrote " << o->out << ": " << body.legs.size() << " legs (";
-    for (std::size_t i = 0; i < body.legs.size(); ++i) std::cout << (i ? " " : "") << body.legs[i];
-    std::cout << ")\n";
+    std::cout << "wrote " << o->out << ": " << body.summary << "\n";
     return 0;
   });
 }};

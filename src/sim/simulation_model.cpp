@@ -23,17 +23,30 @@ int remove_display_geoms(tinyxml2::XMLElement* element) {
   return removed;
 }
 
+// The document's text without its display-only geoms, or empty when it has none (or TinyXML2
+// could not read it: MuJoCo then sees the original, for its own error message).
+std::string without_display_geoms(tinyxml2::XMLDocument& doc, tinyxml2::XMLError read) {
+  if (read != tinyxml2::XML_SUCCESS || !doc.RootElement() || remove_display_geoms(doc.RootElement()) == 0) return {};
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  return printer.CStr();
+}
+
 }  // namespace
 
 ModelPtr load_simulation_model(const std::string& path) {
   const std::filesystem::path resolved = resolve_model_path(path);
   tinyxml2::XMLDocument doc;
-  // A file TinyXML2 cannot read goes to MuJoCo as it is, for MuJoCo's own error message.
-  if (doc.LoadFile(resolved.c_str()) != tinyxml2::XML_SUCCESS || !doc.RootElement()) return load_model(path);
-  if (remove_display_geoms(doc.RootElement()) == 0) return load_model(path);
-  tinyxml2::XMLPrinter printer;
-  doc.Print(&printer);
-  return load_model_from_string(printer.CStr(), path, std::filesystem::absolute(resolved));
+  const std::string stripped = without_display_geoms(doc, doc.LoadFile(resolved.c_str()));
+  if (stripped.empty()) return load_model(path);
+  return load_model_from_string(stripped, path, std::filesystem::absolute(resolved));
+}
+
+ModelPtr load_simulation_model_from_string(const std::string& xml, const std::string& name,
+                                           const std::filesystem::path& as_file) {
+  tinyxml2::XMLDocument doc;
+  const std::string stripped = without_display_geoms(doc, doc.Parse(xml.c_str(), xml.size()));
+  return load_model_from_string(stripped.empty() ? xml : stripped, name, as_file);
 }
 
 }  // namespace evodyn

@@ -46,6 +46,9 @@ inline constexpr int kDisplayGeomGroup = 2;
 // group="2"): a simulation that never looks at them skips their kinematics every step,
 // while the renderer draws the full model from load_model.
 ModelPtr load_simulation_model(const std::string& path);
+// The same of MJCF text (a body made for a genome), compiled as load_model_from_string does.
+ModelPtr load_simulation_model_from_string(const std::string& xml, const std::string& name,
+                                           const std::filesystem::path& as_file = "model.xml");
 
 // The compiled model of an MJCF file, shared: a process compiles each file once and hands the
 // same model to every later request for the same text (same resolved path, same bytes), so an

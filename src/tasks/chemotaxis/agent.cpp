@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "evodyn/body/chemotaxis_features.hpp"
 #include "evodyn/sim/divergence.hpp"
 #include "evodyn/tasks/chemotaxis/task.hpp"
 
@@ -70,7 +71,7 @@ ChemotaxisModel::ChemotaxisModel(const Config& config)
   sensor_.decades = decades;
   for (const auto& site : layout_->sensor_sites)
     sensor_site_ids_.push_back(required_id(model_.get(), model_path_, mjOBJ_SITE, "site", site));
-  parameters_ = chemotaxis_parameters(architecture_);
+  parameters_ = chemotaxis_task_parameters(config);
   starts_ = chemotaxis_starts(config, arena_);
   steps_ = steps_for(config.get_double("task.duration"));
   jitter_ = config.get_double("task.duration_jitter");
@@ -79,6 +80,9 @@ ChemotaxisModel::ChemotaxisModel(const Config& config)
     throw Error(config.source() + ": task.neuron_state_range: must be [lo, hi] with lo <= hi");
   state_lo_ = range[0];
   state_hi_ = range[1];
+  if (BodyGenes genes = BodyGenes::from_config(config, chemotaxis_feature_table()); !genes.empty())
+    bodies_ = std::make_shared<const ChemotaxisGenomeBodies>(std::move(genes), model_path_, arena_.body_radius,
+                                                             layout_->sensor_sites, config.source());
 }
 
 int ChemotaxisModel::steps_for(double duration) const {
@@ -86,19 +90,44 @@ int ChemotaxisModel::steps_for(double duration) const {
 }
 
 ChemotaxisAgent::ChemotaxisAgent(const ChemotaxisModel& model)
-    : world_(model), data_(make_data(model.simulation_model())), intensity_(model.sensor_site_ids().size(), 0.0) {
+    : world_(model),
+      model_(model.shared_simulation()),
+      data_(make_data(model_.get())),
+      intensity_(model.sensor_site_ids().size(), 0.0) {
   network_.resize(model.layout().neurons);
 }
 
 const ChemotaxisArena& ChemotaxisAgent::arena() const { return world_.arena(); }
 const ChemotaxisLayout& ChemotaxisAgent::layout() const { return world_.layout(); }
-const mjModel* ChemotaxisAgent::model() const { return world_.simulation_model(); }
+const mjModel* ChemotaxisAgent::model() const { return model_.get(); }
 double ChemotaxisAgent::dt() const { return world_.dt(); }
 
 int ChemotaxisAgent::steps_for(double duration) const { return world_.steps_for(duration); }
 
 void ChemotaxisAgent::set_parameters(std::span<const double> params) {
-  build_chemotaxis_network(world_.architecture(), params, network_);
+  const ChemotaxisGenomeBodies* bodies = world_.genome_bodies();
+  if (!bodies) {
+    build_chemotaxis_network(world_.architecture(), params, network_);
+    return;
+  }
+  if (params.size() != world_.parameters().size())
+    throw Error("chemotaxis: " + std::to_string(params.size()) + " parameters given, the task needs " +
+                std::to_string(world_.parameters().size()) + " (" + std::to_string(world_.controller_parameter_count()) +
+                " of the network, then " + std::to_string(bodies->genes().size()) + " body genes)");
+  build_chemotaxis_network(world_.architecture(), params.first(world_.controller_parameter_count()), network_);
+  const auto genes = world_.body_gene_values(params);
+  use_body(bodies->body(genes), genes);
+}
+
+void ChemotaxisAgent::use_body(std::shared_ptr<const ChemotaxisGenomeBody> body, std::span<const double> gene_values) {
+  if (body == genome_body_) return;
+  model_ = body->simulation;
+  // Same sizes as the template's, but the data is made for the model it steps.
+  data_ = make_data(model_.get());
+  display_model_.reset();
+  display_data_.reset();
+  gene_values_.assign(gene_values.begin(), gene_values.end());
+  genome_body_ = std::move(body);
 }
 
 void ChemotaxisAgent::reset(const ChemotaxisStart& start, std::span<const double> neuron_states) {
@@ -112,7 +141,7 @@ void ChemotaxisAgent::reset(const ChemotaxisStart& start, std::span<const double
 }
 
 void ChemotaxisAgent::step() {
-  const mjModel* m = world_.simulation_model();
+  const mjModel* m = model_.get();
   mjData* d = data_.get();
   const ChemotaxisLayout& layout = world_.layout();
   const std::vector<int>& sites = world_.sensor_site_ids();
@@ -139,7 +168,7 @@ void ChemotaxisAgent::step() {
 
 void ChemotaxisAgent::show(StepObserver& observer, double time) {
   if (!display_model_) {
-    display_model_ = shared_model(world_.model_path());
+    display_model_ = genome_body_ ? world_.genome_bodies()->display_model(gene_values_) : shared_model(world_.model_path());
     display_data_ = make_data(display_model_.get());
   }
   const mjModel* m = display_model_.get();

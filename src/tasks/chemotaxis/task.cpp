@@ -4,6 +4,8 @@
 
 #include "evodyn/tasks/chemotaxis/task.hpp"
 
+#include "evodyn/body/chemotaxis_features.hpp"
+
 namespace evodyn {
 namespace {
 
@@ -42,6 +44,7 @@ void declare_keys(Schema& s) {
          "Orders of magnitude the chemical intensity falls from the patch centre to the farthest corner", 0.1, 12});
   s.add({"task.success_radius", T::Double, 20.0,
          "Analyses: a trial succeeds when it ends within this distance (px) of the patch centre", 0, inf});
+  BodyGenes::declare_keys(s, chemotaxis_feature_table());
 }
 
 }  // namespace
@@ -95,7 +98,14 @@ int ChemotaxisModel::trial_steps(Rng& rng) const {
 std::string ChemotaxisModel::fingerprint() const {
   Fingerprint f;
   add_model(f, model_.get());
+  // The template is the body above; what the genes vary of it is the declaration. Without genes
+  // the fingerprint is the one runs saved before body genes carry.
+  if (bodies_) bodies_->genes().add_to(f);
   return f.hex();
+}
+
+std::string ChemotaxisModel::progress_note() const {
+  return bodies_ ? note_.next(bodies_->counts()) : std::string();
 }
 
 double ChemotaxisModel::worst_error() const {
@@ -144,11 +154,16 @@ void ChemotaxisEpisode::play(std::span<const double> params, Rng& rng, int trial
   run_trial(starts[trial], rng, model_.trial_steps(rng), &observer);
 }
 
+std::vector<ParamSpec> chemotaxis_task_parameters(const Config& config) {
+  auto specs = chemotaxis_parameters(parse_chemotaxis_architecture(config.get_string("task.architecture")));
+  const auto genes = BodyGenes::from_config(config, chemotaxis_feature_table()).parameters();
+  specs.insert(specs.end(), genes.begin(), genes.end());
+  return specs;
+}
+
 TaskKind chemotaxis_task_kind() {
   return TaskKind{"chemotaxis", "Find and stay at a food patch by its chemical signal (section 3)", declare_keys,
-                  [](const Config& config) {
-                    return chemotaxis_parameters(parse_chemotaxis_architecture(config.get_string("task.architecture")));
-                  },
+                  chemotaxis_task_parameters,
                   [](const Config& config) -> TaskModelPtr { return std::make_shared<ChemotaxisModel>(config); }};
 }
 

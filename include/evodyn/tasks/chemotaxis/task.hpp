@@ -10,7 +10,9 @@
 // outputs to ctrl, mj_step2 (integrate), clamp the centre inside the arena. Sensing and
 // integration therefore see the same state; mj_step1 + mj_step2 is exactly mj_step.
 // The simulated model is the MJCF without its display-only geoms (load_simulation_model);
-// observers are shown the full model.
+// observers are shown the full model. With body genes (the sensor angle, the motor offset:
+// tasks/chemotaxis/genome_bodies.hpp) the genome ends with them and each genome runs on its own
+// body, simulated and shown alike.
 #include <span>
 #include <vector>
 
@@ -19,6 +21,7 @@
 #include "evodyn/sim/mujoco_model.hpp"
 #include "evodyn/eval/task.hpp"
 #include "evodyn/tasks/chemotaxis/field.hpp"
+#include "evodyn/tasks/chemotaxis/genome_bodies.hpp"
 #include "evodyn/tasks/chemotaxis/network.hpp"
 
 namespace evodyn {
@@ -51,6 +54,7 @@ class ChemotaxisAgent {
   double dt() const;
   int steps_for(double duration) const;
 
+  // Builds the network from a genome's parameters and, with body genes, moves to its body.
   void set_parameters(std::span<const double> params);
   // Places the agent (clamped into the arena), zeroes its velocity and sets the neuron states.
   void reset(const ChemotaxisStart& start, std::span<const double> neuron_states);
@@ -66,7 +70,7 @@ class ChemotaxisAgent {
   // Intensity read by sensor k at the last step.
   double sensor_intensity(int k) const { return intensity_[k]; }
   const Ctrnn& network() const { return network_; }
-  // The simulated model (no display-only geoms) and its state.
+  // The simulated model (no display-only geoms) of the body the agent is in, and its state.
   const mjModel* model() const;
   const mjData* data() const { return data_.get(); }
   // Shows `observer` the present state on the full MJCF, display-only geoms included
@@ -74,7 +78,12 @@ class ChemotaxisAgent {
   void show(StepObserver& observer, double time);
 
  private:
+  void use_body(std::shared_ptr<const ChemotaxisGenomeBody> body, std::span<const double> gene_values);
+
   const ChemotaxisModel& world_;
+  SharedModel model_;  // the template's, or the genome body's
+  std::shared_ptr<const ChemotaxisGenomeBody> genome_body_;  // null: the template
+  std::vector<double> gene_values_;                          // of genome_body_
   DataPtr data_;
   SharedModel display_model_;
   DataPtr display_data_;
@@ -90,10 +99,14 @@ class ChemotaxisModel final : public TaskModel {
 
   const std::vector<ParamSpec>& parameters() const override { return parameters_; }
   double worst_error() const override;
-  std::string fingerprint() const override;  // the simulated body and arena
+  std::string fingerprint() const override;  // the simulated body and arena, and any body genes
   std::unique_ptr<Episode> start_episode() const override;
+  std::string progress_note() const override;  // with body genes: the bodies built and reused
 
+  // The template: the task's MJCF as it is, simulated without its display-only geoms. Genomes'
+  // bodies differ from it in site positions only, so its site ids, arena and plan are theirs.
   const mjModel* simulation_model() const { return model_.get(); }
+  const SharedModel& shared_simulation() const { return model_; }
   const std::string& model_path() const { return model_path_; }
   const ChemotaxisArena& arena() const { return arena_; }
   const ChemicalField& field() const { return field_; }
@@ -105,6 +118,14 @@ class ChemotaxisModel final : public TaskModel {
   int steps() const { return steps_; }
   double dt() const { return model_->opt.timestep; }
   int steps_for(double duration) const;
+  // The parameters of the controller, which come first; the body genes follow.
+  std::size_t controller_parameter_count() const { return parameters_.size() - body_gene_count(); }
+  // Null without body genes.
+  const ChemotaxisGenomeBodies* genome_bodies() const { return bodies_.get(); }
+  // The body genes' values among a genome's parameters (empty without body genes).
+  std::span<const double> body_gene_values(std::span<const double> params) const {
+    return params.subspan(controller_parameter_count());
+  }
 
   // Length of one evolution trial: task.duration, jittered by task.duration_jitter.
   int trial_steps(Rng& rng) const;
@@ -127,6 +148,10 @@ class ChemotaxisModel final : public TaskModel {
   double state_lo_, state_hi_;
   int steps_;
   double jitter_;
+  std::shared_ptr<const ChemotaxisGenomeBodies> bodies_;
+  BodyBuildNote note_;
+
+  std::size_t body_gene_count() const { return bodies_ ? bodies_->genes().size() : 0; }
 };
 
 class ChemotaxisEpisode final : public Episode {
@@ -152,6 +177,8 @@ class ChemotaxisEpisode final : public Episode {
 
 // The chemotaxis task kind: its keys, parameters and model.
 TaskKind chemotaxis_task_kind();
+// The parameters of a chemotaxis experiment: the architecture's, then its body genes'.
+std::vector<ParamSpec> chemotaxis_task_parameters(const Config& config);
 // The trial starts of a config: task.starts if given (x, y, heading in degrees, flattened),
 // else task.start_count points evenly spaced in angle from 45 degrees, start k at entry
 // k mod n of task.start_distance (fractions of the half-diagonal); the first heads
