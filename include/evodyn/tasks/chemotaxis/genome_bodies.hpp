@@ -50,8 +50,9 @@ class ChemotaxisGenomeBodies {
   std::string model_path_;
   std::filesystem::path template_file_;
   std::string template_xml_;
-  // A compiled chemotaxis world is a few kB: many generations of a large population fit.
-  static constexpr std::size_t kCachedBodies = 4096;
+  // As many as the walker keeps (README: the last 1,024 per process): two generations of the
+  // paper's population of 500 even if every genome had a body of its own.
+  static constexpr std::size_t kCachedBodies = 1024;
   GenomeBodyCache<ChemotaxisGenomeBody> cache_{kCachedBodies};
 };
 
