@@ -1,10 +1,13 @@
 // What body genes cost: one genome's body built without the cache (the template edited by the
 // generator, compiled by MuJoCo, its legs read), each part alone, and an episode moving to another
-// cached body, next to one whole evaluation of configs/walker_body_genes.toml on a cached body.
+// cached body, next to one whole evaluation of configs/walker_body_genes.toml on a cached body;
+// the same for configs/chemotaxis_body_genes.toml (sites moved, display-only geoms stripped,
+// compiled), with a lookup of a cached body.
 #include <benchmark/benchmark.h>
 
 #include "evodyn/base/read_file.hpp"
 #include "evodyn/experiment/experiment.hpp"
+#include "evodyn/tasks/chemotaxis/task.hpp"
 #include "evodyn/tasks/task_list.hpp"
 #include "evodyn/tasks/walker/task.hpp"
 #include "tests/support/random_params.hpp"
@@ -69,6 +72,53 @@ void BM_EvaluationOnCachedBody(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_EvaluationOnCachedBody)->Unit(benchmark::kMillisecond);
+
+Config chemotaxis_body_genes_config() {
+  return load_experiment(EVODYN_SOURCE_DIR "/configs/chemotaxis_body_genes.toml", shipped_task_kinds());
+}
+
+// Sensor angle and motor offset no earlier iteration used (4,096 apart, the cache holds 1,024).
+std::vector<double> fresh_chemotaxis_genes(std::uint64_t k) {
+  const double f = static_cast<double>(k % 4096) / 4096.0;
+  return {0.2 + 1.3 * f, 1.0 + 4.0 * f};
+}
+
+// Through the cache, as an evaluation asks, with genes it never holds: edit + strip + compile.
+void BM_ChemotaxisBodyUncached(benchmark::State& state) {
+  const ChemotaxisModel model(chemotaxis_body_genes_config());
+  std::uint64_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(model.genome_bodies()->body(fresh_chemotaxis_genes(k++)));
+}
+BENCHMARK(BM_ChemotaxisBodyUncached)->Unit(benchmark::kMillisecond);
+
+void BM_ChemotaxisBodyEditOnly(benchmark::State& state) {
+  const ChemotaxisModel model(chemotaxis_body_genes_config());
+  std::uint64_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(model.genome_bodies()->xml(fresh_chemotaxis_genes(k++)));
+}
+BENCHMARK(BM_ChemotaxisBodyEditOnly)->Unit(benchmark::kMillisecond);
+
+void BM_ChemotaxisBodyCached(benchmark::State& state) {
+  const ChemotaxisModel model(chemotaxis_body_genes_config());
+  const auto genes = fresh_chemotaxis_genes(5);
+  model.genome_bodies()->body(genes);
+  for (auto _ : state) benchmark::DoNotOptimize(model.genome_bodies()->body(genes));
+}
+BENCHMARK(BM_ChemotaxisBodyCached)->Unit(benchmark::kMicrosecond);
+
+// One evaluation (8 starts of about 100 time units) of random genomes that share one cached body.
+void BM_ChemotaxisEvaluationOnCachedBody(benchmark::State& state) {
+  const ChemotaxisModel model(chemotaxis_body_genes_config());
+  ChemotaxisEpisode episode(model);
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    auto params = testing::random_params(model.parameters(), seed);
+    std::copy_n(fresh_chemotaxis_genes(3).begin(), 2, params.end() - 2);
+    Rng rng(seed++);
+    benchmark::DoNotOptimize(episode.evaluate(params, rng));
+  }
+}
+BENCHMARK(BM_ChemotaxisEvaluationOnCachedBody)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace evodyn
