@@ -13,6 +13,7 @@
 #include "evodyn/sim/mujoco_model.hpp"
 #include "support/body_gene_configs.hpp"
 #include "support/cli_runner.hpp"
+#include "support/genome_files.hpp"
 
 namespace evodyn {
 namespace {
@@ -119,7 +120,34 @@ TEST_F(ChemotaxisBodyGenesCli, TheEvolvedGenomeIsPlayedOnItsOwnBody) {
   EXPECT_EQ(clamp.out, run("analyze clamp --json --sweep --genome " + on_shipped.string()).out);
 }
 
+TEST_F(ChemotaxisBodyGenesCli, OneAndTwoThreadsWriteTheSameRun) {
+  const std::string genes = config(std::string(testing::kChemotaxisBodyGenes) + kBudget).string();
+  for (const char* threads : {"1", "2"}) {
+    const auto o = run({"evolve", "--config", genes, "--threads", threads, "--out", (root_ / threads).string(), "--quiet"});
+    ASSERT_EQ(o.status, 0) << o.err;
+  }
+  for (const char* file : {"best.json", "structures.json", "dpe.log"})
+    EXPECT_EQ(read_file(root_ / "1" / file), read_file(root_ / "2" / file)) << file;
+}
+
 TEST_F(ChemotaxisBodyGenesCli, BadInputIsOneLine) {
+  // A genome file edited past the body's rim: no command plays or writes that body.
+  GenomeRecord past_rim = testing::random_genome(testing::chemotaxis_with_body_genes(), 3);
+  past_rim.parameters.back() = 7.0;
+  const fs::path past_rim_file = testing::write_genome_file(root_ / "past_rim.json", past_rim);
+  const auto written = run("body --from-genome " + past_rim_file.string() + " --out " + (root_ / "past.xml").string());
+  EXPECT_EQ(written.status, 1);
+  EXPECT_TRUE(one_line(written.err)) << written.err;
+  EXPECT_NE(written.err.find("motor_offset: must be at most the body radius of chemotaxis.xml (5), got 7"),
+            std::string::npos)
+      << written.err;
+  EXPECT_FALSE(fs::exists(root_ / "past.xml"));
+  const auto replayed = run("replay --genome " + past_rim_file.string() + " --out " + (root_ / "past_replay").string());
+  EXPECT_EQ(replayed.status, 1);
+  EXPECT_TRUE(one_line(replayed.err)) << replayed.err;
+  EXPECT_NE(replayed.err.find("motor_offset 7: motor_offset: must be at most the body radius"), std::string::npos)
+      << replayed.err;
+
   const auto unknown = run({"evolve", "--config",
                             config("[task]\nname = \"chemotaxis\"\n[body.genes]\nleg_length = [10.0, 20.0]\n").string(),
                             "--out", (root_ / "bad").string(), "--quiet"});

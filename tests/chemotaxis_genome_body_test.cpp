@@ -183,6 +183,16 @@ TEST(ChemotaxisGenomeBody, AGenomeWhoseBodyFailsGetsTheWorstErrorAndIsCounted) {
     EXPECT_EQ(std::string(e.what()), "chemotaxis.xml with body genes sensor_angle 0.6, motor_offset -1: motor_offset: "
                                      "must be a positive number, got -1");
   }
+  // Past the rim, which no declared range reaches either.
+  auto beyond = genomes[0];
+  beyond[25] = 7.0;
+  try {
+    agent.set_parameters(beyond);
+    ADD_FAILURE() << "the body was built";
+  } catch (const EpisodeDiverged& e) {
+    EXPECT_EQ(std::string(e.what()), "chemotaxis.xml with body genes sensor_angle 0.6, motor_offset 7: motor_offset: "
+                                     "must be at most the body radius of chemotaxis.xml (5), got 7");
+  }
   EXPECT_THROW(agent.set_parameters(std::vector<double>(25, 1.0)), Error) << "a genome without its genes";
 }
 

@@ -14,14 +14,13 @@ ChemotaxisGenomeBodies::ChemotaxisGenomeBodies(BodyGenes genes, const std::strin
     : genes_(std::move(genes)),
       model_path_(model_path),
       template_file_(std::filesystem::absolute(resolve_model_path(model_path))),
-      template_xml_(read_file(template_file_)) {
+      template_xml_(read_file(template_file_)),
+      body_radius_(body_radius) {
   const bool bilateral = std::find(sensor_sites.begin(), sensor_sites.end(), "sensor_left") != sensor_sites.end();
   for (const BodyGene& gene : genes_.genes()) {
     const std::string where = config_source + ": " + gene.key() + ": ";
-    // Beyond the rim a motor would push from outside the body it turns.
-    if (gene.feature->name == "motor_offset" && gene.range.hi > body_radius)
-      throw Error(where + "must be at most the body radius of " + model_path_ + " (" + format_shortest(body_radius) +
-                  "), got " + format_shortest(gene.range.hi));
+    if (gene.feature->name == "motor_offset")
+      if (const std::string problem = offset_problem(gene.range.hi); !problem.empty()) throw Error(where + problem);
     if (gene.feature->name == "sensor_angle" && !bilateral)
       throw Error(where + "the network senses at sensor_front only (task.architecture): no sensor angle to evolve");
   }
@@ -33,8 +32,20 @@ ChemotaxisGenomeBodies::ChemotaxisGenomeBodies(BodyGenes genes, const std::strin
   });
 }
 
+std::string ChemotaxisGenomeBodies::offset_problem(double offset) const {
+  // Beyond the rim a motor would push from outside the body it turns.
+  if (offset <= body_radius_) return {};
+  return "must be at most the body radius of " + model_path_ + " (" + format_shortest(body_radius_) + "), got " +
+         format_shortest(offset);
+}
+
 std::string ChemotaxisGenomeBodies::xml(std::span<const double> gene_values) const {
-  return generate_chemotaxis_body(template_xml_, model_path_, chemotaxis_variation(genes_, gene_values));
+  const ChemotaxisVariation variation = chemotaxis_variation(genes_, gene_values);
+  // A genome file edited by hand may hold any value; the generator knows no body radius.
+  if (variation.motor_offset)
+    if (const std::string problem = offset_problem(*variation.motor_offset); !problem.empty())
+      throw Error("motor_offset: " + problem);
+  return generate_chemotaxis_body(template_xml_, model_path_, variation);
 }
 
 std::string ChemotaxisGenomeBodies::name_of(std::span<const double> gene_values) const {

@@ -32,7 +32,8 @@ class ChemotaxisGenomeBodies {
                          const std::vector<std::string>& sensor_sites, const std::string& config_source);
 
   const BodyGenes& genes() const { return genes_; }
-  // The MJCF of the body these gene values make, display-only geoms included.
+  // The MJCF of the body these gene values make, display-only geoms included; Error for values
+  // no body of this template can have (a motor offset past the body radius).
   std::string xml(std::span<const double> gene_values) const;
   // That MJCF, checked to compile whole as MuJoCo loads a file; Error names `name`.
   std::string checked_xml(std::span<const double> gene_values, const std::string& name) const;
@@ -45,11 +46,13 @@ class ChemotaxisGenomeBodies {
 
  private:
   std::string name_of(std::span<const double> gene_values) const;
+  std::string offset_problem(double offset) const;  // empty: the offset is within the body
 
   BodyGenes genes_;
   std::string model_path_;
   std::filesystem::path template_file_;
   std::string template_xml_;
+  double body_radius_;
   // As many as the walker keeps (README: the last 1,024 per process): two generations of the
   // paper's population of 500 even if every genome had a body of its own.
   static constexpr std::size_t kCachedBodies = 1024;
