@@ -19,12 +19,16 @@
 #   wide     the hips 22 apart (added after the co-evolution of docs/COEVOLUTION.md, left free up to
 #            24, drove the spacing to 22-23 in every run): one tripod's triangle holds the centre
 #            of mass with 3.5 to spare at either end of the stroke, so a sloppy switch still stands
+#   thrust   the shipped body with a stance force of 2 per unit command for 1/3 (added after wide
+#            seeds 1-2 pronked): a tripod pushing at full command reaches the maximum velocity
+#            within one time unit, so six feet down are hardly faster than three, and a fall at a
+#            switch costs a tripod a fraction of a step rather than the speed it built
 #   sensor   the shipped body, the controller's angle sensor read as Beer's code reads it: 5 at the
 #            limit pi/6 (task.angle_input_scale = 9.5493) rather than in radians
 #   nodpe    the shipped body evolved without Dynamic Parameter Encoding (ga.dpe = false): no zoom
 #            can fix the sign of a coupling weight before the legs' coordination is selected
 #
-#   SEEDS="1 2 3 4" VARIANTS="beer shipped swing spacing wide decay sensor nodpe" CONFIG=configs/walker_quick.toml \
+#   SEEDS="1 2 3 4" VARIANTS="beer shipped swing spacing wide thrust decay sensor nodpe" CONFIG=configs/walker_quick.toml \
 #     OUT=experiments/runs/body_variants bash experiments/walker_body_variants.sh
 # Resumable: finished runs are kept, unfinished ones resume from their checkpoints.
 set -euo pipefail
@@ -33,7 +37,7 @@ EVODYN=${EVODYN:-build/bin/evodyn}
 OUT=${OUT:-runs/body_variants}
 CONFIG=${CONFIG:-configs/walker_quick.toml}
 SEEDS=${SEEDS:-"1 2 3 4"}
-VARIANTS=${VARIANTS:-"beer shipped swing spacing wide decay sensor nodpe"}
+VARIANTS=${VARIANTS:-"beer shipped swing spacing wide thrust decay sensor nodpe"}
 THREADS=${THREADS:-2}
 WALK=${WALK:-220}
 WALKS=${WALKS:-20}
@@ -46,6 +50,7 @@ body_options() {
     swing) echo "--swing-acceleration 0.025 --swing-speed 0" ;;
     spacing) echo "--hip-spacing 16" ;;
     wide) echo "--hip-spacing 22" ;;
+    thrust) echo "--stance-force 2" ;;
     decay) echo "--velocity-decay 0.5" ;;
     *) echo "unknown variant $1" >&2; exit 1 ;;
   esac
