@@ -9,7 +9,8 @@ every generation's best (lineage.csv), speed against stable tripods per run, and
 co-evolved walker on its body.
 
     python3 experiments/body_coevolution.py [--config configs/walker_quick.toml] [--seeds 1 2 3 4 5]
-        [--population 500] [--trials 40000] [--out runs/coevolution] [--figures docs/figures]
+        [--population 500] [--trials 40000] [--arms fixed genes evolved] [--out runs/coevolution]
+        [--figures docs/figures]
 
 The Appendix budget: --config configs/walker_reflexive.toml --trials 100000 --out runs/coevolution-appendix.
 Other gene ranges: --range hip_spacing=[8,24] --out runs/coevolution-wide.
@@ -57,10 +58,15 @@ def arguments():
     p.add_argument("--walks", type=int, default=20)
     p.add_argument("--walk", type=float, default=220.0, help="time units per walk")
     p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--arms", nargs="+", choices=ARMS, default=list(ARMS),
+                   help="which arms to run (fixed and genes make the verdict; evolved needs genes)")
     p.add_argument("--out", default="runs/coevolution")
     p.add_argument("--figures", default="docs/figures")
     p.add_argument("--evodyn", default="build/bin/evodyn")
     a = p.parse_args()
+    if not {"fixed", "genes"} <= set(a.arms):
+        p.error("--arms must include fixed and genes: the verdict compares them")
+    a.arms = [arm for arm in ARMS if arm in a.arms]
     a.ranges = dict(GENE_RANGES)
     for assignment in a.range:
         feature, _, bounds = assignment.partition("=")
@@ -121,6 +127,8 @@ def outcome_figure(path, results, walks):
     fig, axis = plt.subplots(figsize=(6, 4.2))
     for arm, (marker, colour, label) in ARM_LOOKS.items():
         runs = [r for (a, _), r in results.items() if a == arm]
+        if not runs:
+            continue
         axis.scatter([r["stable_tripods"] for r in runs], [r["speed"] for r in runs], marker=marker,
                      color=colour, label=label, s=50, alpha=0.8)
     axis.set_xlabel(f"stable tripods in {walks} walks")
@@ -132,11 +140,11 @@ def outcome_figure(path, results, walks):
     fig.savefig(path, dpi=110)
 
 
-def table(results, seeds):
+def table(results, seeds, arms):
     lines = ["| seed | body | stable tripods | in phase | no falls | speed | re-scored error | leg length | hip spacing | hip range |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     for seed in seeds:
-        for arm in ARMS:
+        for arm in arms:
             r = results[(arm, seed)]
             genes = [f"{r['genes'][g]:.3g}" if g in r["genes"] else "shipped" for g in GENES]
             lines.append(f"| {seed} | {arm} | {r['stable_tripods']} | {r['in_phase']} | {r['without_falls']} | "
@@ -156,7 +164,7 @@ def main():
     genes = tuple(f"body.genes.{feature}={bounds}" for feature, bounds in a.ranges.items())
     out = REPO / a.out
     for seed in a.seeds:
-        for arm in ARMS:
+        for arm in a.arms:
             body = out / f"evolved-body-seed{seed}.xml"
             assignments = {"fixed": budget, "genes": budget + genes,
                            "evolved": budget + (f"task.model={os.path.relpath(body, REPO)}",)}[arm]
@@ -174,14 +182,15 @@ def main():
             print(f"seed {seed} {arm:5s} ({done}): stable tripods {r['stable_tripods']}/{a.walks}, "
                   f"speed {r['speed']:.2f}", flush=True)
     n = len(a.seeds)
-    counts = {arm: sum(results[(arm, s)]["stable"] for s in a.seeds) for arm in ARMS}
+    counts = {arm: sum(results[(arm, s)]["stable"] for s in a.seeds) for arm in a.arms}
     p = fisher_exact_p(counts["genes"], n, counts["fixed"], n)
     verdict = "yes" if counts["genes"] > counts["fixed"] else "no"
-    report = (f"{table(results, a.seeds)}\n\nStable tripods (at least half of {a.walks} walks): body genes "
+    evolved = (f" A controller evolved from scratch on the co-evolved body, held fixed: {counts['evolved']} of {n} "
+               "(descriptive: this arm was added after seeds 1 and 2 of the others were seen, and is not part "
+               "of the verdict)." if "evolved" in counts else "")
+    report = (f"{table(results, a.seeds, a.arms)}\n\nStable tripods (at least half of {a.walks} walks): body genes "
               f"{counts['genes']} of {n}, shipped body {counts['fixed']} of {n} (Fisher's exact p = {p:.3g}). "
-              f"Co-evolution finds the tripod more often: {verdict}. A controller evolved from scratch on the "
-              f"co-evolved body, held fixed: {counts['evolved']} of {n} (descriptive: this arm was added after "
-              "seeds 1 and 2 of the others were seen, and is not part of the verdict).\n")
+              f"Co-evolution finds the tripod more often: {verdict}.{evolved}\n")
     write_atomically(out / "table.md", report)
     gene_figure(figures / f"{prefix}_genes.png", lineages)
     outcome_figure(figures / f"{prefix}_outcomes.png", results, a.walks)
