@@ -1,6 +1,6 @@
 // The insect body: stance legs that follow their planted feet, the stance thrust, swings that
-// move only their legs, the speed cap, static stability, one-legged support, dt convergence
-// and the naming convention's errors.
+// move only their legs, the speed cap, static stability, what a fallen body's planted legs do,
+// one-legged support, dt convergence and the naming convention's errors.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +11,7 @@
 
 #include "evodyn/base/error.hpp"
 #include "evodyn/base/rng.hpp"
+#include "evodyn/sim/foot_pin.hpp"
 #include "evodyn/sim/mujoco_model.hpp"
 #include "evodyn/tasks/walker/body.hpp"
 
@@ -29,11 +30,12 @@ struct TripodRun {
   double distance = 0.0;
   bool always_stable = true;
   double worst_pin_drift = 0.0;  // largest distance of a down foot from where it touched down
+  std::vector<double> end_state;  // qpos, then qvel, where the walk ends
 };
 
-TripodRun scripted_tripod(double dt, double duration) {
+TripodRun scripted_tripod(double dt, double duration, FallenStance fallen = FallenStance::Hold) {
   ModelPtr model = load_model("insect.xml");
-  InsectBody body(model.get(), InsectLayout::from_model(model.get(), "insect.xml"), dt);
+  InsectBody body(model.get(), InsectLayout::from_model(model.get(), "insect.xml"), dt, fallen);
   TripodRun run;
   const int legs = body.leg_count();
   std::vector<double> angles(legs);
@@ -61,6 +63,9 @@ TripodRun scripted_tripod(double dt, double duration) {
     body.step();
   }
   run.distance = body.body_x();
+  const mjData* d = body.data();
+  run.end_state.assign(d->qpos, d->qpos + body.model()->nq);
+  run.end_state.insert(run.end_state.end(), d->qvel, d->qvel + body.model()->nv);
   return run;
 }
 
@@ -78,9 +83,9 @@ TEST(WalkerBody, PinnedFootStaysPutWhileTheBodyMoves) {
   EXPECT_LT(run.worst_pin_drift, 1e-9);
 }
 
-InsectBody shipped_insect() {
+InsectBody shipped_insect(FallenStance fallen = FallenStance::Hold) {
   ModelPtr model = load_model("insect.xml");
-  return InsectBody(model.get(), InsectLayout::from_model(model.get(), "insect.xml"));
+  return InsectBody(model.get(), InsectLayout::from_model(model.get(), "insect.xml"), 0.0, fallen);
 }
 
 // One step of a supported tripod from rest at command c: the torso's implicit Euler step with
@@ -197,6 +202,91 @@ TEST(WalkerBody, ABodyThatLeavesItsPolygonStopsWhereItCrossed) {
   EXPECT_GT(falls, 0);
   EXPECT_NEAR(body.body_x(), 12.5, 6.0 * body.dt() / 4096);
   EXPECT_NEAR(body.body_velocity(), 0.0, 1e-6);  // what the stance legs' near-massless segments leave
+}
+
+// Every leg fully back with tripod L1, R2, L3 down: the centre of mass lies ahead of the triangle,
+// so the body has fallen. The tripod is commanded forward, the others not at all.
+InsectBody fallen_tripod(FallenStance fallen) {
+  InsectBody body = shipped_insect(fallen);
+  body.reset(std::vector<double>(body.leg_count(), -kPi / 6));
+  for (int i = 0; i < body.leg_count(); ++i) {
+    const bool tripod = in_tripod_a(body.layout().legs[i].label);
+    body.set_foot(i, tripod);
+    body.set_command(i, tripod ? 1.0 : 0.0);
+  }
+  return body;
+}
+
+// Today's rule: the fallen body's planted legs wait with it, whatever their command.
+TEST(WalkerBody, AFallenBodysPlantedLegsHoldTheirAngles) {
+  InsectBody body = fallen_tripod(FallenStance::Hold);
+  ASSERT_FALSE(body.stable());
+  for (int k = 0; k < 50; ++k) body.step();
+  for (int i = 0; i < body.leg_count(); ++i) EXPECT_NEAR(body.leg_angle(i), -kPi / 6, 1e-12) << i;
+  EXPECT_EQ(body.body_x(), 0.0);
+  EXPECT_FALSE(body.stable());
+}
+
+// Sliding feet: the planted legs turn forward under their command while the body stays where it
+// fell; the feet, still down, go with them and carry the polygon round the centre of mass.
+TEST(WalkerBody, AFallenBodysPlantedLegsSlideUnderTheirCommand) {
+  InsectBody body = fallen_tripod(FallenStance::Slide);
+  ASSERT_FALSE(body.stable());
+  std::vector<double> start(body.leg_count());
+  for (int i = 0; i < body.leg_count(); ++i) start[i] = body.leg_angle(i);
+  int steps = 0;
+  for (; !body.stable() && steps < 100; ++steps) {
+    body.step();
+    EXPECT_EQ(body.body_x(), 0.0) << steps;
+    EXPECT_EQ(body.body_velocity(), 0.0) << steps;
+  }
+  ASSERT_TRUE(body.stable()) << "the slid feet count for support";
+  EXPECT_GT(steps, 1);
+  body.refresh_kinematics();
+  for (int i = 0; i < body.leg_count(); ++i) {
+    const LegLayout& leg = body.layout().legs[i];
+    if (!in_tripod_a(leg.label)) {
+      EXPECT_NEAR(body.leg_angle(i), start[i], 1e-9) << leg.label << " is up and uncommanded";
+      continue;
+    }
+    EXPECT_TRUE(body.foot_down(i)) << leg.label;
+    EXPECT_GT(body.leg_angle(i), start[i] + 0.1) << leg.label;
+    const double* site = body.data()->site_xpos + 3 * leg.foot_site;
+    const double* anchor = pin_anchor(body.model(), leg.pin);
+    EXPECT_LT(std::hypot(site[0] - anchor[0], site[1] - anchor[1], site[2] - anchor[2]), 1e-9) << leg.label;
+  }
+}
+
+// Two feet support nothing, so the body never stands again: its sliding legs swing on to the end
+// of their range and stop there dead, as a swinging leg does.
+TEST(WalkerBody, ASlidingLegStopsAtTheEndOfItsRange) {
+  InsectBody body = shipped_insect(FallenStance::Slide);
+  body.reset(std::vector<double>(body.leg_count(), 0.0));
+  body.set_foot(0, true);  // L1
+  body.set_foot(3, true);  // R1
+  body.set_command(0, 1.0);
+  body.set_command(3, -1.0);
+  for (int k = 0; k < 100; ++k) {
+    body.step();
+    ASSERT_FALSE(body.stable());
+  }
+  const LegLayout& l1 = body.layout().legs[0];
+  const LegLayout& r1 = body.layout().legs[3];
+  EXPECT_EQ(body.leg_angle(0), l1.angle_max);
+  EXPECT_EQ(body.leg_angle(3), r1.angle_min);
+  EXPECT_EQ(body.data()->qvel[l1.hip_dof], 0.0);
+  EXPECT_TRUE(body.foot_down(0) && body.foot_down(3));
+  EXPECT_EQ(body.body_x(), 0.0);
+  EXPECT_EQ(body.body_velocity(), 0.0);
+}
+
+// A body that never falls walks the same under either rule, to the last bit.
+TEST(WalkerBody, ASupportedWalkIsTheSameUnderEitherFallenStance) {
+  const TripodRun hold = scripted_tripod(0.1, 100.0, FallenStance::Hold);
+  const TripodRun slide = scripted_tripod(0.1, 100.0, FallenStance::Slide);
+  ASSERT_TRUE(hold.always_stable);
+  EXPECT_GT(hold.distance, 50.0);
+  EXPECT_EQ(hold.end_state, slide.end_state);
 }
 
 TEST(WalkerBody, OneLegMovesTheBodyOnlyWhileItsFootIsDown) {

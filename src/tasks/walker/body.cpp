@@ -8,8 +8,8 @@
 
 namespace evodyn {
 
-InsectBody::InsectBody(const mjModel* model, const InsectLayout& layout, double timestep)
-    : private_model_(copy_model(model)), layout_(layout) {
+InsectBody::InsectBody(const mjModel* model, const InsectLayout& layout, double timestep, FallenStance fallen)
+    : private_model_(copy_model(model)), layout_(layout), fallen_stance_(fallen) {
   if (timestep > 0) private_model_->opt.timestep = timestep;
   // Pins only record where a foot is planted: the stance is kinematic (see step()), so they
   // must not also act as constraints, whatever the MJCF's flags say. The hip range is a hard stop
@@ -44,6 +44,7 @@ void InsectBody::reset(std::span<const double> angles) {
     d->qpos[leg.hip_qpos] = std::clamp(angles[i], leg.angle_min, leg.angle_max);
   }
   steps_ = 0;
+  slid_last_step_ = false;
   refresh_kinematics();
 }
 
@@ -80,11 +81,12 @@ bool InsectBody::stable() const {
   return over_support_polygon(centre_, down_anchors_);
 }
 
-// A swinging leg's command drives its own motor. A stance leg's motor is idle: its command is a
-// force on the body along the body's forward axis at the hip, thrust_gain per unit command, only
-// inside the leg's range or pushing back into it, and only while the body is supported. The
-// forces are summed (with their moment about the body's centre of mass, for bodies that may yaw).
-void InsectBody::apply_commands(bool supported) {
+// A swinging leg's command drives its own motor, and so does a sliding one's. A stance leg's motor
+// is idle: its command is a force on the body along the body's forward axis at the hip,
+// thrust_gain per unit command, only inside the leg's range or pushing back into it, and only
+// while the body is supported. The forces are summed (with their moment about the body's centre
+// of mass, for bodies that may yaw).
+void InsectBody::apply_commands(bool supported, bool sliding) {
   const mjModel* m = private_model_.get();
   mjData* d = data_.get();
   const double* forward = d->xaxis + 3 * layout_.forward_joint;
@@ -92,7 +94,7 @@ void InsectBody::apply_commands(bool supported) {
   for (int i = 0; i < leg_count(); ++i) {
     const LegLayout& leg = layout_.legs[i];
     const double command = command_[i];
-    if (!down_[i]) {
+    if (!down_[i] || sliding) {
       d->ctrl[leg.actuator] = command;
       continue;
     }
@@ -146,15 +148,41 @@ void InsectBody::follow_planted_feet() {
   }
 }
 
+// A stance leg's velocity is the body's motion seen from its foot, which the fall has stopped:
+// a leg that starts to slide starts from rest, as a leg that lifts does.
+void InsectBody::start_sliding() {
+  mjData* d = data_.get();
+  for (int i = 0; i < leg_count(); ++i) {
+    if (!down_[i]) continue;
+    d->qvel[layout_.legs[i].hip_dof] = 0.0;
+    d->qvel[layout_.legs[i].stretch_dof] = 0.0;
+  }
+}
+
+// A sliding leg turned as a swinging one (rest length, stopped at its range): its foot, still
+// down, is re-planted where the leg now puts it.
+void InsectBody::slide_planted_feet() {
+  mjModel* m = private_model_.get();
+  for (int i = 0; i < leg_count(); ++i) {
+    if (!down_[i]) continue;
+    double foot[3];
+    swinging_foot_position(i, foot);
+    plant_foot(m, layout_.legs[i].pin, foot);
+  }
+}
+
 void InsectBody::step() {
   mjModel* m = private_model_.get();
   mjData* d = data_.get();
   // A body that is not statically supported has fallen: it does not move and its velocity is
-  // zero (its stance legs, tied to their feet, stay put with it). The check at the step's start
-  // alone would let a fast body end a step with its centre of mass outside the polygon: in the
-  // paper's continuous time it falls where it crosses, so the step is cut there (below).
+  // zero (its stance legs, tied to their feet, stay put with it, unless their feet slide). The
+  // check at the step's start alone would let a fast body end a step with its centre of mass
+  // outside the polygon: in the paper's continuous time it falls where it crosses, so the step
+  // is cut there (below).
   const bool supported = support_known_ ? support_ : stable();
-  apply_commands(supported);
+  const bool sliding = !supported && fallen_stance_ == FallenStance::Slide;
+  if (sliding && !slid_last_step_) start_sliding();
+  apply_commands(supported, sliding);
   torso_before_.clear();
   for (int q : layout_.torso_qpos) torso_before_.push_back(d->qpos[q]);
   mj_step(m, d);
@@ -165,15 +193,20 @@ void InsectBody::step() {
     for (int v : layout_.torso_dof) d->qvel[v] = 0.0;
   }
   for (int i = 0; i < leg_count(); ++i)
-    if (!down_[i]) stop_swing_at_range(layout_.legs[i]);
+    if (!down_[i] || sliding) stop_swing_at_range(layout_.legs[i]);
   ++steps_;
   check_divergence(m, d, "insect");
   locate_after_step();
   walked_supported_ = supported && stable();
   if (supported && !walked_supported_) stop_where_support_ends();
-  support_known_ = true;
+  // Slid feet have moved the polygon, so the next step tests it again.
+  support_known_ = !sliding;
   support_ = supported;
-  follow_planted_feet();
+  slid_last_step_ = sliding;
+  if (sliding)
+    slide_planted_feet();
+  else
+    follow_planted_feet();
 }
 
 // Torso positions a fraction of the way through the step just taken (0: where it began).

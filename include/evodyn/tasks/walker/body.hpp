@@ -33,6 +33,13 @@ struct LegLayout {
   double axis[3] = {};        // hip axis in the torso's frame
 };
 
+// What a fallen body's planted legs do. The paper says only that a fallen insect's velocity drops
+// to zero and that it moves only when statically stable; the legs are a choice it leaves open.
+enum class FallenStance {
+  Hold,   // they stay put with the body, tied to their feet: a fall stops every leg that is down
+  Slide,  // their feet slide: each leg turns under its own command as a swinging leg does
+};
+
 struct InsectLayout {
   int torso_body = -1;
   int forward_joint = -1, forward_qpos = -1, forward_dof = -1;  // torso_x
@@ -51,8 +58,9 @@ struct InsectLayout {
 class InsectBody {
  public:
   // Copies `model` (which it never writes); timestep > 0 overrides the model's (one mj_step
-  // per control step either way).
-  InsectBody(const mjModel* model, const InsectLayout& layout, double timestep = 0.0);
+  // per control step either way); `fallen` is what the planted legs do while the body has fallen.
+  InsectBody(const mjModel* model, const InsectLayout& layout, double timestep = 0.0,
+             FallenStance fallen = FallenStance::Hold);
 
   const InsectLayout& layout() const { return layout_; }
   int leg_count() const { return static_cast<int>(layout_.legs.size()); }
@@ -72,8 +80,10 @@ class InsectBody {
   void set_command(int leg, double command) { command_[leg] = command; }
   // One mj_step; the forward speed is capped at the layout's max_speed. A body unsupported when
   // the step begins does not move; one whose centre of mass leaves the support polygon on the way
-  // falls there: it stops where it crossed, its velocity zero. Throws SimulationDiverged on a
-  // MuJoCo instability warning or a non-finite state.
+  // falls there: it stops where it crossed, its velocity zero. While it has fallen, its planted
+  // legs hold their angles (FallenStance::Hold) or slide their feet (Slide: each turns as a
+  // swinging leg, still down). Throws SimulationDiverged on a MuJoCo instability warning or a
+  // non-finite state.
   void step();
 
   // step() leaves the stance legs' segments (not their feet) where the last step began; an
@@ -92,18 +102,21 @@ class InsectBody {
   bool walked_supported() const { return steps_ == 0 ? stable() : walked_supported_; }
 
  private:
-  void apply_commands(bool supported);
+  void apply_commands(bool supported, bool sliding);
   void cap_forward_speed();
   void place_torso_along_step(double fraction);
   void stop_where_support_ends();
   void locate_from_kinematics();
   void locate_after_step();
   void follow_planted_feet();
+  void start_sliding();
+  void slide_planted_feet();
   void stop_swing_at_range(const LegLayout& leg);
   void swinging_foot_position(int leg, double* world) const;
   ModelPtr private_model_;  // this body's own copy: it writes eq_active, eq_data, jnt_limited and the equality flag
   DataPtr data_;
   InsectLayout layout_;
+  FallenStance fallen_stance_;
   std::vector<double> command_;
   std::vector<std::uint8_t> down_;
   std::vector<double> torso_before_;  // torso positions at the start of a step (capacity reserved)
@@ -116,6 +129,7 @@ class InsectBody {
   mutable std::vector<const double*> down_anchors_;  // scratch of stable() (capacity reserved)
   long steps_ = 0;
   bool walked_supported_ = false;
+  bool slid_last_step_ = false;  // the last step slid the planted feet of a fallen body
   // Support where the last step left the body, which the next step starts from unless a foot, a
   // reset or fresh kinematics changed it: a step ends supported exactly when it began so (a step
   // that would leave the polygon stops inside it), so the polygon is tested once per step.
