@@ -1,5 +1,5 @@
-// The leg and walker tasks: architecture sizes, other leg counts, sensor conditions,
-// the modular architecture, determinism and the error definition.
+// The leg and walker tasks: architecture sizes, other leg counts, sensor conditions, the
+// fallen-stance rule, the modular architecture, determinism and the error definition.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -147,6 +147,34 @@ TEST(WalkerTask, AngleInputScaleMultipliesTheSensorReading) {
     const double with_scale = evaluate(scaled, params, 5);
     EXPECT_EQ(with_scale, evaluate(short_config(kind), stronger, 5)) << kind;
     EXPECT_NE(with_scale, evaluate(short_config(kind), params, 5)) << kind;
+  }
+}
+
+// Random controllers fall; with sliding feet some of their falls play out otherwise, and the run
+// is another experiment (fingerprint). Holding feet, the default, leave the fingerprint as it was.
+TEST(WalkerTask, FallenStanceSlideChangesTheWalksThatFall) {
+  const Config hold = short_config("walker");
+  Config slide = hold;
+  slide.set("task.fallen_stance", std::string("slide"));
+  const auto& specs = evodyn::testing::make_task(hold)->parameters();
+  int changed = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const auto params = random_params(specs, seed);
+    changed += evaluate(slide, params, 5) != evaluate(hold, params, 5);
+  }
+  EXPECT_GT(changed, 0);
+  Config named_hold = hold;
+  named_hold.set("task.fallen_stance", std::string("hold"));
+  EXPECT_EQ(WalkerModel(named_hold, true).fingerprint(), WalkerModel(hold, true).fingerprint());
+  EXPECT_NE(WalkerModel(slide, true).fingerprint(), WalkerModel(hold, true).fingerprint());
+}
+
+TEST(WalkerTask, FallenStanceNamesItsValues) {
+  try {
+    testing::config_from_toml("[task]\nname = \"walker\"\nfallen_stance = \"slip\"\n", "x.toml");
+    FAIL() << "fallen_stance = \"slip\" was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "x.toml: task.fallen_stance: 'slip' is not one of: hold, slide");
   }
 }
 

@@ -15,6 +15,10 @@ SensorCondition parse_sensors(const std::string& text) {
   return SensorCondition::On;
 }
 
+FallenStance parse_fallen_stance(const std::string& text) {
+  return text == "slide" ? FallenStance::Slide : FallenStance::Hold;
+}
+
 void declare_keys(Schema& s, const char* model, bool coupled) {
   using T = ValueType;
   constexpr double inf = std::numeric_limits<double>::infinity();
@@ -31,6 +35,10 @@ void declare_keys(Schema& s, const char* model, bool coupled) {
          "Angle sensor reading per radian of hip angle, before the weight w_s (1: radians; Beer's LeggedAgent "
          "reads 5 at the limit pi/6, 9.5493)",
          1e-3, 1e3});
+  s.add({"task.fallen_stance", T::String, std::string("hold"),
+         "What a fallen (unsupported) body's planted legs do: hold (keep their angles until it stands again) or "
+         "slide (still down, each turns under its own command as a swinging leg, its foot sliding with it)",
+         -inf, inf, {"hold", "slide"}});
   if (coupled)
     s.add({"task.leg_controller", T::String, std::string(),
            "Modular evolution: a 'leg' genome file (best.json) copied to every leg; only the 10 couplings evolve"});
@@ -88,6 +96,7 @@ WalkerSettings WalkerSettings::from_config(const Config& config) {
     throw Error(config.source() + ": task.neuron_state_range: must be [lo, hi] with lo <= hi");
   s.state_range = {range[0], range[1]};
   s.angle_input_scale = config.get_double("task.angle_input_scale");
+  s.fallen_stance = parse_fallen_stance(config.get_string("task.fallen_stance"));
   if (config.schema().find("task.leg_controller")) s.leg_controller = config.get_string("task.leg_controller");
   return s;
 }
@@ -139,6 +148,12 @@ std::string WalkerModel::fingerprint() const {
   Fingerprint f;
   add_model(f, model_.get());
   f.add(&kBodyRulesRevision, sizeof kBodyRulesRevision);
+  // Sliding feet are another body rule; holding ones, the rule of every earlier run, leave the
+  // fingerprint as it was.
+  if (settings_.fallen_stance == FallenStance::Slide) {
+    constexpr char kSlide[] = "fallen_stance=slide";
+    f.add(kSlide, sizeof kSlide - 1);
+  }
   f.add(fixed_leg_params_);
   // The template is the body above; what the genes vary of it is the declaration.
   if (bodies_) bodies_->genes().add_to(f);
@@ -148,7 +163,7 @@ std::string WalkerModel::fingerprint() const {
 WalkerEpisode::WalkerEpisode(const WalkerModel& model)
     : model_(model),
       leg_params_(kLegControllerParams, 0.0),
-      body_(model.body_model(), model.layout(), model.settings().timestep),
+      body_(model.body_model(), model.layout(), model.settings().timestep, model.settings().fallen_stance),
       driver_(body_, net_, model.foot_down_threshold(), model.settings().angle_input_scale) {
   start_.angles.resize(body_.leg_count());
   start_.states.resize(static_cast<std::size_t>(model.neurons()));
@@ -175,7 +190,7 @@ void WalkerEpisode::configure(std::span<const double> params) {
 void WalkerEpisode::use_body(std::shared_ptr<const GenomeBody> body) {
   if (body == genome_body_) return;
   // The driver holds body_ by reference: the new body is assigned into the same object.
-  body_ = InsectBody(body->model.get(), body->layout, model_.settings().timestep);
+  body_ = InsectBody(body->model.get(), body->layout, model_.settings().timestep, model_.settings().fallen_stance);
   genome_body_ = std::move(body);
 }
 

@@ -31,6 +31,7 @@ struct WalkerSettings {
   double start_angle_fraction{};  // start angles uniform in this fraction of the hip range
   Interval state_range{};         // initial neuron states
   double angle_input_scale{};     // angle sensor reading per radian
+  FallenStance fallen_stance{};   // what a fallen body's planted legs do
   std::string leg_controller;     // walker only: fixed evolved leg controller (best.json)
 
   static WalkerSettings from_config(const Config& config);
