@@ -27,6 +27,9 @@
 #            limit pi/6 (task.angle_input_scale = 9.5493) rather than in radians
 #   nodpe    the shipped body evolved without Dynamic Parameter Encoding (ga.dpe = false): no zoom
 #            can fix the sign of a coupling weight before the legs' coordination is selected
+#   slide    the shipped body whose planted feet slide while it has fallen (task.fallen_stance =
+#            slide; added after uncoupled legs were seen to fall into phase): each leg turns under
+#            its own command through a fall instead of waiting, so a fall no longer resets phases
 #
 #   SEEDS="1 2 3 4" VARIANTS="beer shipped swing spacing wide thrust decay sensor nodpe" CONFIG=configs/walker_quick.toml \
 #     OUT=experiments/runs/body_variants bash experiments/walker_body_variants.sh
@@ -45,7 +48,7 @@ mkdir -p "$OUT"
 
 body_options() {
   case "$1" in
-    shipped | sensor | nodpe) ;;
+    shipped | sensor | nodpe | slide) ;;
     beer) echo "--stance-force 0.05 --swing-acceleration 0.025 --swing-speed 0 --velocity-decay 0" ;;
     swing) echo "--swing-acceleration 0.025 --swing-speed 0" ;;
     spacing) echo "--hip-spacing 16" ;;
@@ -60,6 +63,7 @@ config_options() {
   case "$1" in
     sensor) echo "--set task.angle_input_scale=9.5493" ;;
     nodpe) echo "--set ga.dpe=false" ;;
+    slide) echo "--set task.fallen_stance=slide" ;;
   esac
 }
 
