@@ -103,7 +103,7 @@ def outcome_figure(path, results):
     axis.set_xlabel("success from 100 random starts")
     axis.set_ylabel("error at T over 100 draws (px²)")
     axis.legend()
-    axis.set_title("Evolved chemotaxis agents per run (pass: upper bar, right of the line)")
+    axis.set_title("Evolved chemotaxis agents per run\n(a run passes below the dotted bar and right of the dotted line)", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
 
