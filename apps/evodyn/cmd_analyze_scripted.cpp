@@ -25,7 +25,7 @@ Command analyze_scripted_command() {
           "Walk a body with a fixed open-loop tripod or pronk (no controller): the distance the body allows each gait",
           [](CLI::App& app) {
   struct Options {
-    std::string model = "insect.xml", pattern = "tripod";
+    std::string model = "insect.xml", pattern = "tripod", fallen_stance = "hold";
     double duration = 220.0;
     std::optional<double> period, duty;
     double stance_command = -1.0, swing_command = 1.0;
@@ -43,13 +43,17 @@ Command analyze_scripted_command() {
   app.add_option("--stance-command", o->stance_command, "Hip command of a down leg (negative pushes the body forward)")
       ->check(CLI::Range(-1.0, 1.0));
   app.add_option("--swing-command", o->swing_command, "Hip command of an up leg")->check(CLI::Range(-1.0, 1.0));
+  app.add_option("--fallen-stance", o->fallen_stance,
+                 "What planted legs do while the body has fallen: hold or slide (task.fallen_stance)")
+      ->check(CLI::IsMember({"hold", "slide"}));
   app.add_flag("--json", o->json, "Print as JSON");
   return CommandRun([o] {
     const auto model = shared_model(o->model);
     const InsectLayout layout = InsectLayout::from_model(model.get(), o->model);
     ScriptedGait base{.pattern = parse_scripted_pattern(o->pattern),
                       .stance_command = o->stance_command,
-                      .swing_command = o->swing_command};
+                      .swing_command = o->swing_command,
+                      .fallen_stance = parse_fallen_stance(o->fallen_stance)};
     const std::vector<double> periods = o->period ? std::vector<double>{*o->period} : grid(1.0, 30.0, 0.5);
     const std::vector<double> duties = o->duty ? std::vector<double>{*o->duty} : grid(0.05, 0.95, 0.05);
     const ScriptedSearch best = best_scripted_gait(model.get(), layout, base, o->duration, periods, duties);
@@ -60,7 +64,8 @@ Command analyze_scripted_command() {
       j["grid_points"] = best.walks;
       std::cout << j.dump(2) << "\n";
     } else {
-      std::printf("%s on %s, %g time units%s\n", pattern_name(best.gait.pattern), o->model.c_str(), o->duration,
+      std::printf("%s on %s, %g time units%s%s\n", pattern_name(best.gait.pattern), o->model.c_str(), o->duration,
+                  best.gait.fallen_stance == FallenStance::Slide ? ", planted feet slide while fallen" : "",
                   best.walks > 1 ? (", best of " + std::to_string(best.walks) + " periods x duties").c_str() : "");
       std::printf("period %g  duty %g  distance %.3f  speed %.4f  stable %.1f%%  falls %d\n", best.gait.period,
                   best.gait.duty, best.walk.distance, best.walk.speed, 100.0 * best.walk.stable_fraction,

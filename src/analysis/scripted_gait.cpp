@@ -21,7 +21,7 @@ ScriptedWalk walk_scripted_gait(const mjModel* model, const InsectLayout& layout
                                 double duration) {
   if (!(gait.period > 0.0) || !(gait.duty > 0.0 && gait.duty < 1.0))
     throw Error("scripted gait: the period must be positive and the duty inside (0, 1)");
-  InsectBody body(model, layout);
+  InsectBody body(model, layout, 0.0, gait.fallen_stance);
   const std::vector<double> upright(layout.legs.size(), 0.0);
   body.reset(upright);
   const long steps = std::lround(duration / body.dt());
@@ -80,6 +80,7 @@ nlohmann::json scripted_to_json(const ScriptedGait& gait, const ScriptedWalk& wa
           {"duty", gait.duty},
           {"stance_command", gait.stance_command},
           {"swing_command", gait.swing_command},
+          {"fallen_stance", fallen_stance_name(gait.fallen_stance)},
           {"distance", walk.distance},
           {"speed", walk.speed},
           {"stable_fraction", walk.stable_fraction},

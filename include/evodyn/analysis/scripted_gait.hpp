@@ -16,13 +16,14 @@ enum class ScriptedPattern { Tripod, Pronk };
 // segment number plus side is odd, R counting 1) are down for the first `duty` of each cycle, the
 // other tripod half a cycle later. Pronk: every foot is down for the first `duty` of each cycle.
 // A down leg's hip command is `stance_command` (negative pushes the body forward), an up leg's
-// `swing_command`.
+// `swing_command`. The body walks under `fallen_stance` (task.fallen_stance's rule).
 struct ScriptedGait {
   ScriptedPattern pattern = ScriptedPattern::Tripod;
   double period = 6.0;
   double duty = 0.5;
   double stance_command = -1.0;
   double swing_command = 1.0;
+  FallenStance fallen_stance = FallenStance::Hold;
 };
 
 struct ScriptedWalk {

@@ -1,12 +1,21 @@
 #include <algorithm>
 #include <cmath>
 
+#include "evodyn/base/error.hpp"
 #include "evodyn/sim/divergence.hpp"
 #include "evodyn/sim/foot_pin.hpp"
 #include "evodyn/sim/support_polygon.hpp"
 #include "evodyn/tasks/walker/body.hpp"
 
 namespace evodyn {
+
+FallenStance parse_fallen_stance(const std::string& word) {
+  if (word == "hold") return FallenStance::Hold;
+  if (word == "slide") return FallenStance::Slide;
+  throw Error("fallen stance '" + word + "' is not one of: hold, slide");
+}
+
+const char* fallen_stance_name(FallenStance stance) { return stance == FallenStance::Slide ? "slide" : "hold"; }
 
 InsectBody::InsectBody(const mjModel* model, const InsectLayout& layout, double timestep, FallenStance fallen)
     : private_model_(copy_model(model)), layout_(layout), fallen_stance_(fallen) {

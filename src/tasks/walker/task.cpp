@@ -15,10 +15,6 @@ SensorCondition parse_sensors(const std::string& text) {
   return SensorCondition::On;
 }
 
-FallenStance parse_fallen_stance(const std::string& text) {
-  return text == "slide" ? FallenStance::Slide : FallenStance::Hold;
-}
-
 void declare_keys(Schema& s, const char* model, bool coupled) {
   using T = ValueType;
   constexpr double inf = std::numeric_limits<double>::infinity();

@@ -40,6 +40,10 @@ enum class FallenStance {
   Slide,  // their feet slide: each leg turns under its own command as a swinging leg does
 };
 
+// The config's and the CLI's words for it, "hold" and "slide"; parsing anything else is an Error.
+FallenStance parse_fallen_stance(const std::string& word);
+const char* fallen_stance_name(FallenStance stance);
+
 struct InsectLayout {
   int torso_body = -1;
   int forward_joint = -1, forward_qpos = -1, forward_dof = -1;  // torso_x
