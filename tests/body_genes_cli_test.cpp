@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include "evodyn/base/read_file.hpp"
-#include "evodyn/io/atomic_file.hpp"
 #include "evodyn/sim/mujoco_model.hpp"
 #include "support/body_gene_configs.hpp"
 #include "support/cli_runner.hpp"
@@ -28,14 +27,8 @@ final_candidates = 2
 selection_draws = 2
 )";
 
-bool one_line(const std::string& text) { return !text.empty() && text.find('\n') == text.size() - 1; }
-
 class BodyGenesCli : public testing::CliTest {
  protected:
-  fs::path config(const std::string& text) {
-    write_file_atomically(root_ / "genes.toml", text);
-    return root_ / "genes.toml";
-  }
   // Evolves the short walker with leg length, hip spacing and hip range genes into root_/run.
   nlohmann::json evolve_best() {
     const auto o = run({"evolve", "--config", config(std::string(testing::kWalkerBodyGenes) + kBudget).string(),
@@ -106,8 +99,8 @@ TEST_F(BodyGenesCli, BadInputIsOneLine) {
   const auto unknown = run({"evolve", "--config", config("[task]\nname = \"walker\"\n[body.genes]\ntail = [1.0, 2.0]\n").string(),
                             "--out", (root_ / "bad").string(), "--quiet"});
   EXPECT_EQ(unknown.status, 1);
-  EXPECT_TRUE(one_line(unknown.err)) << unknown.err;
-  EXPECT_NE(unknown.err.find("genes.toml: body.genes.tail: unknown key"), std::string::npos) << unknown.err;
+  EXPECT_TRUE(testing::one_line(unknown.err)) << unknown.err;
+  EXPECT_NE(unknown.err.find("config.toml: body.genes.tail: unknown key"), std::string::npos) << unknown.err;
   EXPECT_FALSE(fs::exists(root_ / "bad" / "config.toml"));
 
   const auto plain = run({"evolve", "--config", config(std::string("[task]\nname = \"walker\"\nduration = 10.0\n") + kBudget).string(),
@@ -116,7 +109,7 @@ TEST_F(BodyGenesCli, BadInputIsOneLine) {
   const auto no_genes = run("body --from-genome " + (root_ / "plain" / "best.json").string() + " --out " +
                             (root_ / "plain.xml").string());
   EXPECT_EQ(no_genes.status, 1);
-  EXPECT_TRUE(one_line(no_genes.err)) << no_genes.err;
+  EXPECT_TRUE(testing::one_line(no_genes.err)) << no_genes.err;
   EXPECT_NE(no_genes.err.find("best.json: the genome has no body genes"), std::string::npos) << no_genes.err;
   EXPECT_FALSE(fs::exists(root_ / "plain.xml"));
 

@@ -9,7 +9,6 @@
 #include <nlohmann/json.hpp>
 
 #include "evodyn/base/read_file.hpp"
-#include "evodyn/io/atomic_file.hpp"
 #include "evodyn/sim/mujoco_model.hpp"
 #include "support/body_gene_configs.hpp"
 #include "support/cli_runner.hpp"
@@ -30,14 +29,8 @@ final_candidates = 2
 selection_draws = 2
 )";
 
-bool one_line(const std::string& text) { return !text.empty() && text.find('\n') == text.size() - 1; }
-
 class ChemotaxisBodyGenesCli : public testing::CliTest {
  protected:
-  fs::path config(const std::string& text) {
-    write_file_atomically(root_ / "genes.toml", text);
-    return root_ / "genes.toml";
-  }
   // The genome's network alone, on the MJCF `model`: no body genes, 24 parameters.
   fs::path without_genes(const nlohmann::json& best, const std::string& model, const std::string& name) {
     nlohmann::json plain = best;
@@ -137,14 +130,14 @@ TEST_F(ChemotaxisBodyGenesCli, BadInputIsOneLine) {
   const fs::path past_rim_file = testing::write_genome_file(root_ / "past_rim.json", past_rim);
   const auto written = run("body --from-genome " + past_rim_file.string() + " --out " + (root_ / "past.xml").string());
   EXPECT_EQ(written.status, 1);
-  EXPECT_TRUE(one_line(written.err)) << written.err;
+  EXPECT_TRUE(testing::one_line(written.err)) << written.err;
   EXPECT_NE(written.err.find("motor_offset: must be at most the body radius of chemotaxis.xml (5), got 7"),
             std::string::npos)
       << written.err;
   EXPECT_FALSE(fs::exists(root_ / "past.xml"));
   const auto replayed = run("replay --genome " + past_rim_file.string() + " --out " + (root_ / "past_replay").string());
   EXPECT_EQ(replayed.status, 1);
-  EXPECT_TRUE(one_line(replayed.err)) << replayed.err;
+  EXPECT_TRUE(testing::one_line(replayed.err)) << replayed.err;
   EXPECT_NE(replayed.err.find("motor_offset 7: motor_offset: must be at most the body radius"), std::string::npos)
       << replayed.err;
 
@@ -152,22 +145,22 @@ TEST_F(ChemotaxisBodyGenesCli, BadInputIsOneLine) {
                             config("[task]\nname = \"chemotaxis\"\n[body.genes]\nleg_length = [10.0, 20.0]\n").string(),
                             "--out", (root_ / "bad").string(), "--quiet"});
   EXPECT_EQ(unknown.status, 1);
-  EXPECT_TRUE(one_line(unknown.err)) << unknown.err;
-  EXPECT_NE(unknown.err.find("genes.toml: body.genes.leg_length: unknown key"), std::string::npos) << unknown.err;
+  EXPECT_TRUE(testing::one_line(unknown.err)) << unknown.err;
+  EXPECT_NE(unknown.err.find("config.toml: body.genes.leg_length: unknown key"), std::string::npos) << unknown.err;
   EXPECT_FALSE(fs::exists(root_ / "bad" / "config.toml"));
 
   const auto too_far = run({"evolve", "--config",
                             config("[task]\nname = \"chemotaxis\"\n[body.genes]\nmotor_offset = [1.0, 6.0]\n").string(),
                             "--out", (root_ / "far").string(), "--quiet"});
   EXPECT_EQ(too_far.status, 1);
-  EXPECT_TRUE(one_line(too_far.err)) << too_far.err;
-  EXPECT_NE(too_far.err.find("genes.toml: body.genes.motor_offset: must be at most the body radius"), std::string::npos)
+  EXPECT_TRUE(testing::one_line(too_far.err)) << too_far.err;
+  EXPECT_NE(too_far.err.find("config.toml: body.genes.motor_offset: must be at most the body radius"), std::string::npos)
       << too_far.err;
 
   const auto angle = run({"info", "--config", config("[task]\nname = \"chemotaxis\"\n[body.genes]\nsensor_angle = [0.5, 2.0]\n").string()});
   EXPECT_EQ(angle.status, 1);
-  EXPECT_TRUE(one_line(angle.err)) << angle.err;
-  EXPECT_NE(angle.err.find("genes.toml: body.genes.sensor_angle: the sensor angle must be at most pi/2"), std::string::npos)
+  EXPECT_TRUE(testing::one_line(angle.err)) << angle.err;
+  EXPECT_NE(angle.err.find("config.toml: body.genes.sensor_angle: the sensor angle must be at most pi/2"), std::string::npos)
       << angle.err;
 
   const auto plain = run({"evolve", "--config",
@@ -177,7 +170,7 @@ TEST_F(ChemotaxisBodyGenesCli, BadInputIsOneLine) {
   const auto no_genes =
       run("body --from-genome " + (root_ / "plain" / "best.json").string() + " --out " + (root_ / "plain.xml").string());
   EXPECT_EQ(no_genes.status, 1);
-  EXPECT_TRUE(one_line(no_genes.err)) << no_genes.err;
+  EXPECT_TRUE(testing::one_line(no_genes.err)) << no_genes.err;
   EXPECT_NE(no_genes.err.find("best.json: the genome has no body genes: its body is task.model = chemotaxis.xml"),
             std::string::npos)
       << no_genes.err;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "evodyn/base/read_file.hpp"
+#include "evodyn/io/atomic_file.hpp"
 #include "support/scratch.hpp"
 
 extern char** environ;
@@ -111,11 +112,19 @@ inline std::vector<std::string> split_arguments(const std::string& arguments) {
   return args;
 }
 
+// What the CLI promises for bad input: a message of one line.
+inline bool one_line(const std::string& text) { return !text.empty() && text.find('\n') == text.size() - 1; }
+
 // A fixture with a scratch folder of its own (root_) and a blocking run().
 class CliTest : public ::testing::Test {
  protected:
   CliOutcome run(const std::vector<std::string>& args) { return run_cli(args, root_); }
   CliOutcome run(const std::string& arguments) { return run_cli(split_arguments(arguments), root_); }
+  // An experiment config written into the scratch folder as config.toml (the name errors quote).
+  std::filesystem::path config(const std::string& text) {
+    write_file_atomically(root_ / "config.toml", text);
+    return root_ / "config.toml";
+  }
 
   ScratchFolder scratch_;
   const std::filesystem::path& root_ = scratch_.path();
