@@ -156,10 +156,10 @@ TEST(WalkerTask, FallenStanceSlideChangesTheWalksThatFall) {
   const Config hold = short_config("walker");
   Config slide = hold;
   slide.set("task.fallen_stance", std::string("slide"));
-  const auto& specs = evodyn::testing::make_task(hold)->parameters();
+  const auto task = evodyn::testing::make_task(hold);  // owns the specs
   int changed = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    const auto params = random_params(specs, seed);
+    const auto params = random_params(task->parameters(), seed);
     changed += evaluate(slide, params, 5) != evaluate(hold, params, 5);
   }
   EXPECT_GT(changed, 0);
