@@ -23,7 +23,6 @@ fixed body's, and the report gives Fisher's exact p for the two counts beside it
 Resumable: finished runs are reused, interrupted ones resumed.
 """
 import argparse
-import csv
 import json
 import os
 import sys
@@ -32,6 +31,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from reproduction.claims import fisher_exact_p  # noqa: E402
+from reproduction.coevolution import chosen_genes, evolve_arms, gene_figure, lineage_genes, outcome_figure, table  # noqa: E402
 from reproduction.plan import Experiment, RunSpec  # noqa: E402
 from reproduction.report import write_atomically  # noqa: E402
 from reproduction.runs import Evodyn, RunFolders  # noqa: E402
@@ -43,8 +43,10 @@ ARMS = ("fixed", "genes", "evolved")
 ARM_LOOKS = {"fixed": ("o", "#7f7f7f", "shipped body"), "genes": ("s", "#2ca02c", "body genes"),
              "evolved": ("^", "#1f77b4", "co-evolved body, fixed")}
 GENE_RANGES = {"leg_length": "[10.0,20.0]", "hip_spacing": "[8.0,16.0]", "hip_range": "[0.3,0.7]"}
-GENES = tuple(f"body.{feature}" for feature in GENE_RANGES)
 SHIPPED = {"body.leg_length": 15.0, "body.hip_spacing": 12.5, "body.hip_range": 0.5236}
+COLUMNS = [("stable tripods", lambda r: str(r["stable_tripods"])), ("in phase", lambda r: str(r["in_phase"])),
+           ("no falls", lambda r: str(r["without_falls"])), ("speed", lambda r: f"{r['speed']:.2f}"),
+           ("re-scored error", lambda r: f"{r['error']:.0f}")]
 
 
 def arguments():
@@ -76,21 +78,14 @@ def arguments():
     return a
 
 
-def lineage_genes(folder):
-    with open(folder / "lineage.csv", newline="") as f:
-        rows = list(csv.DictReader(f))
-    return [int(r["generation"]) for r in rows], {g: [float(r[g]) for r in rows] for g in GENES}
-
-
 def measure(evodyn, folder, a):
     gait = evodyn.json("analyze", "gait", "--genome", folder / "best.json", "--walks", a.walks,
                        "--duration", a.walk)
     best = json.loads((folder / "best.json").read_text())
-    genes = {n: v for n, v in zip(best["parameter_names"], best["parameters"]) if n in GENES}
     walks = gait["walks"]
     return {"stable_tripods": walks["stable_tripod"], "in_phase": walks["in_phase"],
             "without_falls": walks["without_falls"], "speed": walks["speed"]["mean"],
-            "error": best["rescored"]["mean"], "genes": genes,
+            "error": best["rescored"]["mean"], "genes": chosen_genes(folder, SHIPPED),
             "stable": 2 * walks["stable_tripod"] >= walks["count"]}
 
 
@@ -100,56 +95,6 @@ def film(evodyn, folder, path):
     evodyn("render", "--genome", folder / "best.json", "--out", scratch, "--duration", 20, "--fps", 10,
            "--frames-every", 0, "--no-video", "--width", 480, "--height", 320)
     (scratch / "filmstrip.png").replace(path)
-
-
-def gene_figure(path, lineages):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, len(GENES), figsize=(13, 3.8))
-    for axis, gene in zip(axes, GENES):
-        for seed, (generations, genes) in sorted(lineages.items()):
-            axis.plot(generations, genes[gene], label=f"seed {seed}", lw=1.2)
-        axis.axhline(SHIPPED[gene], color="black", ls="--", lw=0.8, label="shipped insect")
-        axis.set_title(gene)
-        axis.set_xlabel("generation")
-    axes[0].set_ylabel("value in the generation's best")
-    axes[-1].legend(fontsize=8)
-    fig.suptitle("Body genes of each generation's best genome")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-
-
-def outcome_figure(path, results, walks):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, axis = plt.subplots(figsize=(6, 4.2))
-    for arm, (marker, colour, label) in ARM_LOOKS.items():
-        runs = [r for (a, _), r in results.items() if a == arm]
-        if not runs:
-            continue
-        axis.scatter([r["stable_tripods"] for r in runs], [r["speed"] for r in runs], marker=marker,
-                     color=colour, label=label, s=50, alpha=0.8)
-    axis.set_xlabel(f"stable tripods in {walks} walks")
-    axis.set_ylabel("mean speed")
-    axis.set_xlim(-1, walks + 1)
-    axis.legend()
-    axis.set_title("Evolved walkers: gait and speed per run")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-
-
-def table(results, seeds, arms):
-    lines = ["| seed | body | stable tripods | in phase | no falls | speed | re-scored error | leg length | hip spacing | hip range |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
-    for seed in seeds:
-        for arm in arms:
-            r = results[(arm, seed)]
-            genes = [f"{r['genes'][g]:.3g}" if g in r["genes"] else "shipped" for g in GENES]
-            lines.append(f"| {seed} | {arm} | {r['stable_tripods']} | {r['in_phase']} | {r['without_falls']} | "
-                         f"{r['speed']:.2f} | {r['error']:.0f} | " + " | ".join(genes) + " |")
-    return "\n".join(lines)
 
 
 def main():
@@ -163,24 +108,26 @@ def main():
     budget = (f"ga.population_size={a.population}", f"ga.total_trials={a.trials}")
     genes = tuple(f"body.genes.{feature}={bounds}" for feature, bounds in a.ranges.items())
     out = REPO / a.out
-    for seed in a.seeds:
-        for arm in a.arms:
-            body = out / f"evolved-body-seed{seed}.xml"
-            assignments = {"fixed": budget, "genes": budget + genes,
-                           "evolved": budget + (f"task.model={os.path.relpath(body, REPO)}",)}[arm]
-            spec = RunSpec(Experiment(f"coevolution-{arm}", a.config, "walker", {}), seed, assignments)
-            done = folders.bring_up_to_date(spec)
-            folder = folders.folder(spec)
-            results[(arm, seed)] = measure(evodyn, folder, a)
-            if arm == "genes":
-                lineages[seed] = lineage_genes(folder)
-                film(evodyn, folder, figures / f"{prefix}_body_seed{seed}.png")
-                evodyn("body", "--from-genome", folder / "best.json", "--out", body)
-            if arm == "evolved":
-                results[(arm, seed)]["genes"] = results[("genes", seed)]["genes"]
-            r = results[(arm, seed)]
-            print(f"seed {seed} {arm:5s} ({done}): stable tripods {r['stable_tripods']}/{a.walks}, "
-                  f"speed {r['speed']:.2f}", flush=True)
+
+    def evolved_body(seed):
+        return out / f"evolved-body-seed{seed}.xml"
+
+    def spec_of(arm, seed):
+        assignments = {"fixed": budget, "genes": budget + genes,
+                       "evolved": budget + (f"task.model={os.path.relpath(evolved_body(seed), REPO)}",)}[arm]
+        return RunSpec(Experiment(f"coevolution-{arm}", a.config, "walker", {}), seed, assignments)
+
+    for seed, arm, folder, done in evolve_arms(folders, a.seeds, a.arms, spec_of):
+        results[(arm, seed)] = measure(evodyn, folder, a)
+        if arm == "genes":
+            lineages[seed] = lineage_genes(folder, SHIPPED)
+            film(evodyn, folder, figures / f"{prefix}_body_seed{seed}.png")
+            evodyn("body", "--from-genome", folder / "best.json", "--out", evolved_body(seed))
+        if arm == "evolved":
+            results[(arm, seed)]["genes"] = results[("genes", seed)]["genes"]
+        r = results[(arm, seed)]
+        print(f"seed {seed} {arm:5s} ({done}): stable tripods {r['stable_tripods']}/{a.walks}, "
+              f"speed {r['speed']:.2f}", flush=True)
     n = len(a.seeds)
     counts = {arm: sum(results[(arm, s)]["stable"] for s in a.seeds) for arm in a.arms}
     p = fisher_exact_p(counts["genes"], n, counts["fixed"], n)
@@ -188,12 +135,15 @@ def main():
     evolved = (f" A controller evolved from scratch on the co-evolved body, held fixed: {counts['evolved']} of {n} "
                "(descriptive: this arm was added after seeds 1 and 2 of the others were seen, and is not part "
                "of the verdict)." if "evolved" in counts else "")
-    report = (f"{table(results, a.seeds, a.arms)}\n\nStable tripods (at least half of {a.walks} walks): body genes "
+    report = (f"{table(results, a.seeds, a.arms, COLUMNS, SHIPPED)}\n\nStable tripods (at least half of {a.walks} walks): body genes "
               f"{counts['genes']} of {n}, shipped body {counts['fixed']} of {n} (Fisher's exact p = {p:.3g}). "
               f"Co-evolution finds the tripod more often: {verdict}.{evolved}\n")
     write_atomically(out / "table.md", report)
-    gene_figure(figures / f"{prefix}_genes.png", lineages)
-    outcome_figure(figures / f"{prefix}_outcomes.png", results, a.walks)
+    gene_figure(figures / f"{prefix}_genes.png", lineages, SHIPPED, "Body genes of each generation's best genome",
+                "shipped insect")
+    outcome_figure(figures / f"{prefix}_outcomes.png", results, ARM_LOOKS, "stable_tripods", "speed",
+                   (f"stable tripods in {a.walks} walks", "mean speed", "Evolved walkers: gait and speed per run"),
+                   lambda axis: axis.set_xlim(-1, a.walks + 1))
     print("\n" + report)
     print(f"table: {out / 'table.md'}; figures: {figures}/{prefix}_genes.png, {prefix}_outcomes.png")
 

@@ -20,8 +20,6 @@ median error at T is lower. Fisher's exact p for the two counts is given beside 
 Resumable: finished runs are reused, interrupted ones resumed.
 """
 import argparse
-import csv
-import json
 import statistics
 import sys
 from pathlib import Path
@@ -29,6 +27,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from reproduction.claims import fisher_exact_p  # noqa: E402
+from reproduction.coevolution import chosen_genes, evolve_arms, gene_figure, lineage_genes, outcome_figure, table  # noqa: E402
 from reproduction.plan import Experiment, RunSpec  # noqa: E402
 from reproduction.report import write_atomically  # noqa: E402
 from reproduction.runs import Evodyn, RunFolders  # noqa: E402
@@ -36,9 +35,12 @@ from reproduction.runs import Evodyn, RunFolders  # noqa: E402
 REPO = Path(__file__).resolve().parent.parent
 ARMS = {"fixed": "configs/chemotaxis.toml", "genes": "configs/chemotaxis_body_genes.toml"}
 ARM_LOOKS = {"fixed": ("o", "#7f7f7f", "shipped body"), "genes": ("s", "#2ca02c", "body genes")}
-GENES = ("body.sensor_angle", "body.motor_offset")
 SHIPPED = {"body.sensor_angle": 0.7854, "body.motor_offset": 5.0}
 ERROR_BAR, SUCCESS_BAR = 200.0, 0.9
+COLUMNS = [("error at T (spread)", lambda r: f"{r['error']:.1f} ({r['spread']:.1f})"),
+           ("success", lambda r: f"{r['success']:.2f}"),
+           ("remains at 2T", lambda r: f"{r['remains']:.2f}"),
+           ("passes", lambda r: "yes" if r["passes"] else "no")]
 
 
 def arguments():
@@ -51,73 +53,21 @@ def arguments():
     return p.parse_args()
 
 
-def lineage_genes(folder):
-    with open(folder / "lineage.csv", newline="") as f:
-        rows = list(csv.DictReader(f))
-    return [int(r["generation"]) for r in rows], {g: [float(r[g]) for r in rows] for g in GENES}
-
-
 def measure(evodyn, folder, threads):
     score = evodyn.json("score", "--genome", folder / "best.json", "--draws", 100, "--seed", 1000,
                         "--threads", threads)
     behavior = evodyn.json("analyze", "behavior", "--genome", folder / "best.json", "--starts", 100,
                            "--seed", 1000)
-    best = json.loads((folder / "best.json").read_text())
-    genes = {n: v for n, v in zip(best["parameter_names"], best["parameters"]) if n in GENES}
     r = {"error": score["mean"], "spread": score["std"], "success": behavior["success_fraction"],
-         "remains": behavior["remains_fraction"], "genes": genes}
+         "remains": behavior["remains_fraction"], "genes": chosen_genes(folder, SHIPPED)}
     r["passes"] = r["error"] < ERROR_BAR and r["success"] >= SUCCESS_BAR
     return r
 
 
-def gene_figure(path, lineages):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, len(GENES), figsize=(10, 3.8))
-    for axis, gene in zip(axes, GENES):
-        for seed, (generations, genes) in sorted(lineages.items()):
-            axis.plot(generations, genes[gene], label=f"seed {seed}", lw=1.2)
-        axis.axhline(SHIPPED[gene], color="black", ls="--", lw=0.8, label="shipped agent")
-        axis.set_title(gene + (" (rad)" if gene.endswith("angle") else " (px)"))
-        axis.set_xlabel("generation")
-    axes[0].set_ylabel("value in the generation's best")
-    axes[-1].legend(fontsize=8)
-    fig.suptitle("Chemotaxis body genes of each generation's best genome")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-
-
-def outcome_figure(path, results):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, axis = plt.subplots(figsize=(6, 4.2))
-    for arm, (marker, colour, label) in ARM_LOOKS.items():
-        runs = [r for (a, _), r in results.items() if a == arm]
-        axis.scatter([r["success"] for r in runs], [r["error"] for r in runs], marker=marker, color=colour,
-                     label=label, s=50, alpha=0.8)
+def decorate_outcomes(axis):
     axis.axhline(ERROR_BAR, color="black", ls=":", lw=0.8)
     axis.axvline(SUCCESS_BAR, color="black", ls=":", lw=0.8)
     axis.set_yscale("log")
-    axis.set_xlabel("success from 100 random starts")
-    axis.set_ylabel("error at T over 100 draws (px²)")
-    axis.legend()
-    axis.set_title("Evolved chemotaxis agents per run\n(a run passes below the dotted bar and right of the dotted line)", fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-
-
-def table(results, seeds):
-    lines = ["| seed | body | error at T (spread) | success | remains at 2T | passes | sensor angle | motor offset |",
-             "|---|---|---|---|---|---|---|---|"]
-    for seed in seeds:
-        for arm in ARMS:
-            r = results[(arm, seed)]
-            genes = [f"{r['genes'][g]:.3g}" if g in r["genes"] else "shipped" for g in GENES]
-            lines.append(f"| {seed} | {arm} | {r['error']:.1f} ({r['spread']:.1f}) | {r['success']:.2f} | "
-                         f"{r['remains']:.2f} | {'yes' if r['passes'] else 'no'} | " + " | ".join(genes) + " |")
-    return "\n".join(lines)
 
 
 def main():
@@ -128,28 +78,31 @@ def main():
     figures.mkdir(parents=True, exist_ok=True)
     prefix = Path(a.out).name
     results, lineages = {}, {}
-    for seed in a.seeds:
-        for arm, config in ARMS.items():
-            spec = RunSpec(Experiment(f"chemotaxis-{arm}", config, "chemotaxis", {}), seed)
-            done = folders.bring_up_to_date(spec)
-            folder = folders.folder(spec)
-            results[(arm, seed)] = r = measure(evodyn, folder, a.threads)
-            if arm == "genes":
-                lineages[seed] = lineage_genes(folder)
-            print(f"seed {seed} {arm:5s} ({done}): error {r['error']:.1f}, success {r['success']:.2f}", flush=True)
+    def spec_of(arm, seed):
+        return RunSpec(Experiment(f"chemotaxis-{arm}", ARMS[arm], "chemotaxis", {}), seed)
+
+    for seed, arm, folder, done in evolve_arms(folders, a.seeds, ARMS, spec_of):
+        results[(arm, seed)] = r = measure(evodyn, folder, a.threads)
+        if arm == "genes":
+            lineages[seed] = lineage_genes(folder, SHIPPED)
+        print(f"seed {seed} {arm:5s} ({done}): error {r['error']:.1f}, success {r['success']:.2f}", flush=True)
     n = len(a.seeds)
     passing = {arm: sum(results[(arm, s)]["passes"] for s in a.seeds) for arm in ARMS}
     median = {arm: statistics.median(results[(arm, s)]["error"] for s in a.seeds) for arm in ARMS}
     better = passing["genes"] > passing["fixed"] or (passing["genes"] == passing["fixed"] and
                                                      median["genes"] < median["fixed"])
     p = fisher_exact_p(passing["genes"], n, passing["fixed"], n)
-    report = (f"{table(results, a.seeds)}\n\nPassing (error at T below {ERROR_BAR:.0f} px² and success at least "
+    report = (f"{table(results, a.seeds, ARMS, COLUMNS, SHIPPED)}\n\nPassing (error at T below {ERROR_BAR:.0f} px² and success at least "
               f"{SUCCESS_BAR:.0%}): body genes {passing['genes']} of {n}, shipped body {passing['fixed']} of {n} "
               f"(Fisher's exact p = {p:.3g}); median error at T {median['genes']:.1f} against {median['fixed']:.1f}. "
               f"Co-evolution does better: {'yes' if better else 'no'}.\n")
     write_atomically(REPO / a.out / "table.md", report)
-    gene_figure(figures / f"{prefix}_genes.png", lineages)
-    outcome_figure(figures / f"{prefix}_outcomes.png", results)
+    gene_figure(figures / f"{prefix}_genes.png", lineages, SHIPPED, "Chemotaxis body genes of each generation's best genome",
+                "shipped agent", unit=lambda gene: " (rad)" if gene.endswith("angle") else " (px)")
+    outcome_figure(figures / f"{prefix}_outcomes.png", results, ARM_LOOKS, "success", "error",
+                   ("success from 100 random starts", "error at T over 100 draws (px²)",
+                    "Evolved chemotaxis agents per run\n(a run passes below the dotted bar and right of the dotted line)"),
+                   decorate_outcomes)
     print("\n" + report)
     print(f"table: {REPO / a.out / 'table.md'}; figures: {figures}/{prefix}_genes.png, {prefix}_outcomes.png")
 
