@@ -41,7 +41,12 @@ std::span<const double> sensor_weights(std::span<const double> leg_params) {
 
 void build_locomotion_network(Ctrnn& net, const InsectLayout& layout, std::span<const double> leg_params,
                               std::span<const double> coupling) {
-  const int legs = static_cast<int>(layout.legs.size());
+  build_locomotion_network(net, static_cast<int>(layout.legs.size()), {layout.crossbody, layout.intersegmental},
+                           leg_params, coupling);
+}
+
+void build_locomotion_network(Ctrnn& net, int legs, const LegNeighbours& neighbours,
+                              std::span<const double> leg_params, std::span<const double> coupling) {
   net.resize(kLegNeurons * legs);
   for (int from = 0; from < net.size(); ++from)
     for (int to = 0; to < net.size(); ++to) net.set_weight(from, to, 0.0);
@@ -62,26 +67,8 @@ void build_locomotion_network(Ctrnn& net, const InsectLayout& layout, std::span<
         net.set_weight(kLegNeurons * b + i, kLegNeurons * a + i, w);
       }
   };
-  couple(layout.crossbody, 0);
-  couple(layout.intersegmental, kLegNeurons);
-}
-
-void LocomotionDriver::apply_outputs() {
-  for (int leg = 0; leg < body_.leg_count(); ++leg) {
-    const int base = kLegNeurons * leg;
-    body_.set_foot(leg, net_.output(base + kFootNeuron) > threshold_);
-    body_.set_command(leg, net_.output(base + kForwardNeuron) - net_.output(base + kBackwardNeuron));
-  }
-}
-
-void LocomotionDriver::step() {
-  for (int leg = 0; leg < body_.leg_count(); ++leg) {
-    const double angle = sensors_ ? angle_scale_ * body_.leg_angle(leg) : 0.0;
-    for (int i = 0; i < kLegNeurons; ++i) net_.set_input(kLegNeurons * leg + i, weights_[i] * angle);
-  }
-  net_.step(body_.dt());
-  apply_outputs();
-  body_.step();
+  couple(neighbours.crossbody, 0);
+  couple(neighbours.intersegmental, kLegNeurons);
 }
 
 }  // namespace evodyn

@@ -1,12 +1,10 @@
 // Reading an insect body from the names of its parts, so an edited MJCF (other leg
 // counts, hips, masses, ranges) runs without a code change.
-#include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <map>
 
 #include "evodyn/base/error.hpp"
 #include "evodyn/tasks/walker/body.hpp"
+#include "evodyn/tasks/walker/leg_labels.hpp"
 
 namespace evodyn {
 namespace {
@@ -28,15 +26,6 @@ class NameFinder {
   const mjModel* m_;
   const std::string& source_;
 };
-
-// "L2" -> ('L', 2); anything else is not a leg label.
-bool parse_label(const std::string& label, char& side, int& segment) {
-  if (label.size() < 2 || (label[0] != 'L' && label[0] != 'R')) return false;
-  if (!std::all_of(label.begin() + 1, label.end(), [](unsigned char c) { return std::isdigit(c); })) return false;
-  side = label[0];
-  segment = std::stoi(label.substr(1));
-  return true;
-}
 
 // The leg's rest direction and hip axis in the torso's frame, its length, and the thrust a unit
 // command makes in stance: the hip's torque at full command over the lever of the leg.
@@ -127,33 +116,15 @@ InsectLayout InsectLayout::from_model(const mjModel* m, const std::string& sourc
     layout.torso_dof.push_back(m->jnt_dofadr[j]);
   }
 
-  // Legs are the bodies named leg_<side><segment>; sorted left front-to-back, then right.
-  std::map<std::pair<char, int>, std::string> labels;
-  for (int b = 0; b < m->nbody; ++b) {
-    const char* name = mj_id2name(m, mjOBJ_BODY, b);
-    if (!name || std::string(name).rfind("leg_", 0) != 0) continue;
-    char side;
-    int segment;
-    const std::string label = std::string(name).substr(4);
-    find.check(parse_label(label, side, segment), name, "leg bodies are named leg_<L|R><segment>, e.g. leg_L1");
-    find.check(labels.emplace(std::pair{side, segment}, label).second, name, "two legs share this side and segment");
-  }
-  find.check(!labels.empty(), "torso", "the body has no legs (bodies named leg_L1, leg_R1, ...)");
-  for (const auto& [key, label] : labels)
-    layout.legs.push_back(read_leg(m, find, label, key.first, key.second, layout.torso_body));
+  const std::vector<LegLabel> labels = find_leg_labels(m, source);
+  for (const LegLabel& leg : labels)
+    layout.legs.push_back(read_leg(m, find, leg.label, leg.side, leg.segment, layout.torso_body));
 
   layout.max_speed = custom_numeric(m, "max_speed", layout.max_speed);
   find.check(layout.max_speed > 0, "max_speed", "must be positive (the body's speed limit)");
-  const int n = static_cast<int>(layout.legs.size());
-  for (int a = 0; a < n; ++a) {
-    for (int b = a + 1; b < n; ++b) {
-      const LegLayout& la = layout.legs[a];
-      const LegLayout& lb = layout.legs[b];
-      if (la.side != lb.side && la.segment == lb.segment) layout.crossbody.emplace_back(a, b);
-      // Legs of one side are sorted by segment, so adjacent means consecutive indices.
-      if (la.side == lb.side && b == a + 1) layout.intersegmental.emplace_back(a, b);
-    }
-  }
+  LegNeighbours pairs = leg_neighbours(labels);
+  layout.crossbody = std::move(pairs.crossbody);
+  layout.intersegmental = std::move(pairs.intersegmental);
   return layout;
 }
 

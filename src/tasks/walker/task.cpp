@@ -9,28 +9,12 @@
 namespace evodyn {
 namespace {
 
-SensorCondition parse_sensors(const std::string& text) {
-  if (text == "off") return SensorCondition::Off;
-  if (text == "mixed") return SensorCondition::Mixed;
-  return SensorCondition::On;
-}
-
 void declare_keys(Schema& s, const char* model, bool coupled) {
   using T = ValueType;
   constexpr double inf = std::numeric_limits<double>::infinity();
   s.add({"task.model", T::String, std::string(model), "MJCF body (naming convention at the top of mjcf/insect.xml)"});
-  s.add({"task.sensors", T::String, std::string("on"),
-         "Leg-angle sensor: on (reflexive), off (central pattern generator: input forced to zero), "
-         "mixed (error averaged with and without)", -inf, inf, {"on", "off", "mixed"}});
-  s.add({"task.trials", T::Int, std::int64_t{1}, "Random starts (leg angles, neuron states) per evaluation", 1, 1000});
-  s.add({"task.duration", T::Double, 220.0, "Time units per trial (the fitness's fixed time)", 0.1, 1e6});
+  declare_walk_keys(s);
   s.add({"task.timestep", T::Double, 0.0, "Time units per step, for body and network (0: the model's option timestep)", 0, 1});
-  s.add({"task.start_angle_fraction", T::Double, 1.0, "Start leg angles uniform in this fraction of the hip range", 0, 1});
-  s.add({"task.neuron_state_range", T::DoubleList, std::vector<double>{-1.0, 1.0}, "Initial neuron states uniform in [lo, hi]"});
-  s.add({"task.angle_input_scale", T::Double, 1.0,
-         "Angle sensor reading per radian of hip angle, before the weight w_s (1: radians; Beer's LeggedAgent "
-         "reads 5 at the limit pi/6, 9.5493)",
-         1e-3, 1e3});
   s.add({"task.fallen_stance", T::String, std::string("hold"),
          "What a fallen (unsupported) body's planted legs do: hold (keep their angles until it stands again) or "
          "slide (still down, each turns under its own command as a swinging leg, its foot sliding with it)",
@@ -81,17 +65,9 @@ std::vector<ParamSpec> locomotion_parameters(const Config& config, bool coupled)
 
 WalkerSettings WalkerSettings::from_config(const Config& config) {
   WalkerSettings s;
+  static_cast<WalkSettings&>(s) = WalkSettings::from_config(config);
   s.model = config.get_string("task.model");
-  s.sensors = parse_sensors(config.get_string("task.sensors"));
-  s.trials = static_cast<int>(config.get_int("task.trials"));
-  s.duration = config.get_double("task.duration");
   s.timestep = config.get_double("task.timestep");
-  s.start_angle_fraction = config.get_double("task.start_angle_fraction");
-  const auto& range = config.get_list("task.neuron_state_range");
-  if (range.size() != 2 || !(range[0] <= range[1]))
-    throw Error(config.source() + ": task.neuron_state_range: must be [lo, hi] with lo <= hi");
-  s.state_range = {range[0], range[1]};
-  s.angle_input_scale = config.get_double("task.angle_input_scale");
   s.fallen_stance = parse_fallen_stance(config.get_string("task.fallen_stance"));
   if (config.schema().find("task.leg_controller")) s.leg_controller = config.get_string("task.leg_controller");
   return s;
@@ -121,16 +97,13 @@ std::string WalkerModel::progress_note() const {
 std::unique_ptr<Episode> WalkerModel::start_episode() const { return std::make_unique<WalkerEpisode>(*this); }
 
 WalkStart WalkerModel::draw_start(Rng& rng, const InsectLayout& layout) const {
-  WalkStart start;
-  const double f = settings_.start_angle_fraction;
-  for (const auto& leg : layout.legs) start.angles.push_back(rng.uniform(f * leg.angle_min, f * leg.angle_max));
-  for (int i = 0; i < neurons(); ++i) start.states.push_back(rng.uniform(settings_.state_range.lo, settings_.state_range.hi));
-  return start;
+  std::vector<Interval> ranges;
+  for (const auto& leg : layout.legs) ranges.push_back({leg.angle_min, leg.angle_max});
+  return draw_walk_start(rng, settings_, ranges, neurons());
 }
 
 double WalkerModel::error_of(double distance, double duration) const {
-  const double shortfall = max_speed_ * duration - distance;
-  return shortfall * shortfall;
+  return walk_error(max_speed_, distance, duration);
 }
 
 double WalkerModel::worst_error() const { return error_of(-max_speed_ * settings_.duration, settings_.duration); }
@@ -193,21 +166,11 @@ void WalkerEpisode::use_body(std::shared_ptr<const GenomeBody> body) {
 double WalkerEpisode::evaluate(std::span<const double> params, Rng& rng) {
   configure(params);
   const WalkerSettings& settings = model_.settings();
-  double total = 0.0;
-  int runs = 0;
-  for (int trial = 0; trial < settings.trials; ++trial) {
-    start_ = model_.draw_start(rng, body_.layout());
-    // Mixed: the same start is walked with and without the sensor.
-    if (settings.sensors != SensorCondition::Off) {
-      total += model_.error_of(run(start_, true, settings.duration), settings.duration);
-      ++runs;
-    }
-    if (settings.sensors != SensorCondition::On) {
-      total += model_.error_of(run(start_, false, settings.duration), settings.duration);
-      ++runs;
-    }
-  }
-  return total / runs;
+  return mean_walk_error(
+      settings, [&]() -> const WalkStart& { return start_ = model_.draw_start(rng, body_.layout()); },
+      [&](const WalkStart& start, bool sensors) {
+        return model_.error_of(run(start, sensors, settings.duration), settings.duration);
+      });
 }
 
 void WalkerEpisode::play(std::span<const double> params, Rng& rng, int trial, StepObserver& observer) {

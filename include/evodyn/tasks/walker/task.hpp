@@ -16,31 +16,19 @@
 #include "evodyn/tasks/walker/body.hpp"
 #include "evodyn/tasks/walker/controller.hpp"
 #include "evodyn/tasks/walker/genome_bodies.hpp"
+#include "evodyn/tasks/walker/walk_settings.hpp"
 
 namespace evodyn {
 
-enum class SensorCondition { On, Off, Mixed };
-
-// The task.* keys of a locomotion experiment (their defaults live in the schema).
-struct WalkerSettings {
+// The task.* keys of a locomotion experiment (their defaults live in the schema): the keys every
+// walking task shares, and the planar body's.
+struct WalkerSettings : WalkSettings {
   std::string model;
-  SensorCondition sensors{};
-  int trials{};
-  double duration{};
   double timestep{};              // 0: the model's
-  double start_angle_fraction{};  // start angles uniform in this fraction of the hip range
-  Interval state_range{};         // initial neuron states
-  double angle_input_scale{};     // angle sensor reading per radian
   FallenStance fallen_stance{};   // what a fallen body's planted legs do
   std::string leg_controller;     // walker only: fixed evolved leg controller (best.json)
 
   static WalkerSettings from_config(const Config& config);
-};
-
-// Where a trial starts: one hip angle per leg (radians) and one state per neuron.
-struct WalkStart {
-  std::vector<double> angles;
-  std::vector<double> states;
 };
 
 // What every episode of a locomotion experiment shares: the compiled body (never written: each
@@ -124,7 +112,7 @@ class WalkerEpisode final : public Episode {
   std::shared_ptr<const GenomeBody> genome_body_;  // the body body_ copies; null: the model's
   InsectBody body_;
   Ctrnn net_;
-  LocomotionDriver driver_;
+  LocomotionDriver<InsectBody> driver_;
   WalkStart start_;
 };
 
