@@ -66,7 +66,7 @@ struct WalkRequest {
   double tolerance = 0.1;
 
   nlohmann::json to_json() const {
-    return {{"genome", genome.path}, {"model", genome.model}, {"set", genome.assignments}, {"seed", seed},
+    return {{"genome", genome.path}, {"model", genome.model}, {"task", genome.task}, {"set", genome.assignments}, {"seed", seed},
             {"lesion", lesion}, {"duration", duration}, {"transient", transient ? nlohmann::json(*transient) : nullptr},
             {"tolerance", tolerance}};
   }
@@ -74,6 +74,7 @@ struct WalkRequest {
     WalkRequest r;
     r.genome.path = j.at("genome").get<std::string>();
     r.genome.model = j.at("model").get<std::string>();
+    r.genome.task = j.at("task").get<std::string>();
     r.genome.assignments = j.at("set").get<std::vector<std::string>>();
     r.seed = j.at("seed").get<std::uint64_t>();
     r.lesion = j.at("lesion").get<bool>();

@@ -73,10 +73,11 @@ struct ExperimentOptions {
 // The options that pick a saved genome and the experiment it is played in: --genome FILE,
 // --model MJCF (sets task.model), --set KEY=VALUE...
 struct GenomeOptions {
-  std::string path, model;
+  std::string path, model, task;
   std::vector<std::string> assignments;
   void add_to(CLI::App& app, const std::string& model_help = "Swap the body: another MJCF file (sets task.model)");
-  // The genome as saved, checked against its task's architecture.
+  // The genome as saved (with --task, in that task kind's experiment), checked against its
+  // task's architecture.
   GenomeRecord read() const;
   // Applies --set, then --model.
   void apply_overrides(Config& config) const;

@@ -97,10 +97,17 @@ Config ExperimentOptions::load() const {
 void GenomeOptions::add_to(CLI::App& app, const std::string& model_help) {
   app.add_option("--genome", path, "Genome file (best.json, or one record of structures.json saved alone)")->required();
   app.add_option("--model", model, model_help);
+  app.add_option("--task", task,
+                 "Play the genome in another task kind's experiment, e.g. a walker genome on the 3-D insect: walker3d "
+                 "(keys both kinds know keep their values)");
   app.add_option("--set", assignments, "Override a config key of the genome's experiment: KEY=VALUE (repeatable)");
 }
 
-GenomeRecord GenomeOptions::read() const { return read_genome(path, tasks()); }
+GenomeRecord GenomeOptions::read() const {
+  GenomeRecord genome = read_genome(path, tasks());
+  if (task.empty()) return genome;
+  return genome_for_task(std::move(genome), task, path + " (--task " + task + ")", tasks());
+}
 
 void GenomeOptions::apply_overrides(Config& config) const {
   for (const auto& a : assignments) config.set_from_string(a);

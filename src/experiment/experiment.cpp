@@ -89,6 +89,19 @@ GenomeRecord genome_from_json(const nlohmann::json& j, const std::string& source
   return genome;
 }
 
+GenomeRecord genome_for_task(GenomeRecord genome, const std::string& task_name, const std::string& source,
+                             TaskCatalog catalog) {
+  const Schema schema = experiment_schemas(catalog)(task_name);
+  const nlohmann::json saved = genome.config.to_json();
+  nlohmann::json kept = nlohmann::json::object();
+  for (const auto& [key, value] : saved.items())
+    if (key != "task.model" && schema.find(key)) kept[key] = value;
+  kept["task.name"] = task_name;
+  genome.config = experiment_from_json(kept, source, catalog);
+  check_against_architecture(genome, source, catalog);
+  return genome;
+}
+
 GenomeRecord read_genome(const std::filesystem::path& path, TaskCatalog catalog) {
   return genome_from_json(parse_json_file(path), path.string(), catalog);
 }

@@ -42,5 +42,11 @@ std::string files_read_text(const Config& config);
 // bit counts must match. Errors name the file.
 GenomeRecord read_genome(const std::filesystem::path& path, TaskCatalog catalog);
 GenomeRecord genome_from_json(const nlohmann::json& j, const std::string& source, TaskCatalog catalog);
+// The genome in an experiment of another task kind (a planar "walker" genome on the 3-D insect,
+// "walker3d"): every key both kinds know keeps its value; task.model and the keys only the other
+// kind knows take its defaults. Its parameters are checked against the other kind's architecture
+// (one line naming `source` when the counts differ).
+GenomeRecord genome_for_task(GenomeRecord genome, const std::string& task_name, const std::string& source,
+                             TaskCatalog catalog);
 
 }  // namespace evodyn
