@@ -26,5 +26,6 @@ void replay_genome(const GenomeRecord& genome, const ReplayOptions& options);
 
 void replay_chemotaxis(const GenomeRecord& genome, const ReplayOptions& options);
 void replay_walker(const GenomeRecord& genome, const ReplayOptions& options);  // "leg" and "walker"
+void replay_walker3d(const GenomeRecord& genome, const ReplayOptions& options);
 
 }  // namespace evodyn

@@ -32,5 +32,6 @@ TraceTable play_trial(const GenomeRecord& genome, const PlayOptions& options);
 
 TraceTable play_chemotaxis_trial(const GenomeRecord& genome, const PlayOptions& options);
 TraceTable play_walker_trial(const GenomeRecord& genome, const PlayOptions& options);
+TraceTable play_walker3d_trial(const GenomeRecord& genome, const PlayOptions& options);
 
 }  // namespace evodyn

@@ -1,0 +1,110 @@
+// `evodyn replay` for the walker3d task: per start, trace_<k>.csv (one row per control step:
+// time, the body's distance along its start heading, across it, its height and attitude, the
+// belly off the floor, leg angles, foot states), the gait diagram, and summary.json with each
+// walk's record (falls, slip, largest roll and pitch, heading drift) and gait analysis.
+#include <numbers>
+
+#include "evodyn/analysis/gait.hpp"
+#include "evodyn/base/stop_request.hpp"
+#include "evodyn/io/atomic_file.hpp"
+#include "evodyn/io/plot.hpp"
+#include "evodyn/replay/replay.hpp"
+#include "evodyn/replay/trace_table.hpp"
+#include "evodyn/tasks/walker3d/trace.hpp"
+
+namespace evodyn {
+namespace {
+
+TraceTable walk3d_table(const Walk3dTrace& walk) {
+  const GaitTrace& g = walk.gait;
+  TraceTable table;
+  auto add = [&](std::string name, std::vector<double> values) {
+    table.names.push_back(std::move(name));
+    table.columns.push_back(std::move(values));
+  };
+  add("time", g.time);
+  add("distance", g.body_x);
+  add("velocity", g.body_velocity);
+  add("sideways", walk.sideways);
+  add("height", walk.height);
+  add("roll", walk.roll);
+  add("pitch", walk.pitch);
+  add("yaw", walk.yaw);
+  add("stable", std::vector<double>(g.stable.begin(), g.stable.end()));
+  auto per_step = [&](const auto& rows, std::size_t k) {
+    std::vector<double> column;
+    for (const auto& row : rows) column.push_back(static_cast<double>(row[k]));
+    return column;
+  };
+  for (std::size_t leg = 0; leg < g.legs.size(); ++leg) add("angle_" + g.legs[leg], per_step(g.leg_angle, leg));
+  for (std::size_t leg = 0; leg < g.legs.size(); ++leg) add("foot_down_" + g.legs[leg], per_step(g.foot_down, leg));
+  return table;
+}
+
+// Walk k of a replay, as the planar walker's: its start does not depend on how many are played.
+Rng walk_rng(std::uint64_t seed, std::size_t k) { return Rng(stream_seed(seed, 0, k)); }
+
+double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
+
+nlohmann::json record_json(const Walk3dRecord& r, double duration) {
+  return {{"distance", r.distance},
+          {"speed", r.distance / duration},
+          {"sideways", r.sideways},
+          {"falls", r.falls},
+          {"fallen_time", r.fallen_time},
+          {"slip", r.slip},
+          {"max_roll_degrees", degrees(r.max_roll)},
+          {"max_pitch_degrees", degrees(r.max_pitch)},
+          {"heading_drift_degrees", degrees(r.heading_drift)}};
+}
+
+}  // namespace
+
+void replay_walker3d(const GenomeRecord& genome, const ReplayOptions& options) {
+  if (!options.starts.empty()) throw Error("walker3d replay: --start is not supported; use --starts N --seed S");
+  const auto model = load_walker3d_model(genome.config);
+  const int count = std::max(1, options.random_starts);
+  nlohmann::json walks = nlohmann::json::array();
+  std::vector<Walk3dTrace> recordings;
+  for (int k = 0; k < count; ++k) {
+    throw_if_stop_requested();  // between whole files
+    Rng rng = walk_rng(options.seed, static_cast<std::size_t>(k));
+    Walk3dTrace walk = trace_walk3d(*model, genome.parameters, rng, options.lesion_sensors, options.duration);
+    const std::string name = "trace_" + std::to_string(k) + ".csv";
+    const TraceTable table = walk3d_table(walk);
+    write_file_atomically(options.out / name, table_csv_header(table) + table_csv_rows(table));
+    const double duration = walk.gait.time.back();
+    const GaitSummary gait = analyze_gait(walk.gait, GaitOptions{.transient = 0.25 * duration});
+    nlohmann::json entry = record_json(walk.record, duration);
+    entry["trace"] = name;
+    entry["sensors"] = walk.sensors;
+    entry["duration"] = duration;
+    entry["gait"] = gait_to_json(gait);
+    walks.push_back(std::move(entry));
+    recordings.push_back(std::move(walk));
+  }
+  nlohmann::json summary;
+  summary["task"] = genome.config.task_name();
+  summary["model"] = genome.config.get_string("task.model");
+  summary["gravity"] = genome.config.get_double("task.gravity");
+  summary["lesion"] = options.lesion_sensors;
+  summary["seed"] = options.seed;
+  summary["walks"] = walks;
+  write_file_atomically(options.out / "summary.json", summary.dump(2) + "\n");
+  if (!gnuplot_available()) {
+    if (options.warn) options.warn("gnuplot not found, figures skipped");
+    return;
+  }
+  for (int k = 0; k < count; ++k) {
+    throw_if_stop_requested();
+    save_gait_diagram(recordings[k].gait, options.out / ("gait_" + std::to_string(k) + ".png"), "Gait (3-D insect)");
+  }
+}
+
+TraceTable play_walker3d_trial(const GenomeRecord& genome, const PlayOptions& options) {
+  const auto model = load_walker3d_model(genome.config);
+  Rng rng = walk_rng(options.seed, options.trial);
+  return walk3d_table(trace_walk3d(*model, genome.parameters, rng, options.lesion_sensors, 0.0));
+}
+
+}  // namespace evodyn
