@@ -49,10 +49,18 @@ void Insect3dBody::reset(std::span<const double> angles, double settle) {
     const Leg3dLayout& l = layout_.legs[leg];
     d->qpos[l.hip_qpos] = std::clamp(angles[leg], l.angle_min, l.angle_max);
   }
-  // Every foot starts just touching the floor (z = 0), so the body neither drops nor jumps.
+  // Every foot starts on the floor (z = 0) with its servo pressed as far as its share of the
+  // weight presses it, so the body neither drops nor is thrown up by six preloaded springs.
   mj_kinematics(model_, d);
-  for (const Leg3dLayout& l : layout_.legs)
-    d->qpos[l.lift_qpos] -= d->geom_xpos[3 * l.foot_geom + 2] - model_->geom_size[3 * l.foot_geom];
+  const double share = mj_getTotalmass(model_) * -model_->opt.gravity[2] / leg_count();
+  double raise = 0.0;
+  for (const Leg3dLayout& l : layout_.legs) {
+    const double kp = model_->actuator_gainprm[mjNGAIN * l.lift];
+    d->qpos[l.lift_qpos] = layout_.foot_down_target + share / kp;
+    const double foot_bottom = d->geom_xpos[3 * l.foot_geom + 2] - model_->geom_size[3 * l.foot_geom];
+    raise -= (foot_bottom + d->qpos[l.lift_qpos]) / leg_count();
+  }
+  d->qpos[layout_.torso_qpos + 2] += raise;
   std::fill(wanted_down_.begin(), wanted_down_.end(), 1);
   std::fill(down_.begin(), down_.end(), 1);
   std::fill(touching_.begin(), touching_.end(), 0);
