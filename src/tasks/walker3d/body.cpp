@@ -29,6 +29,7 @@ Insect3dBody::Insect3dBody(const mjModel* model, const Insect3dLayout& layout, d
       control_step_(control_step),
       substeps_(std::max(1, static_cast<int>(std::lround(control_step / model->opt.timestep)))),
       min_double_stance_(min_double_stance),
+      command_(layout.legs.size(), 0.0),
       wanted_down_(layout.legs.size(), 1),
       down_(layout.legs.size(), 1),
       touching_(layout.legs.size(), 0),
@@ -36,7 +37,7 @@ Insect3dBody::Insect3dBody(const mjModel* model, const Insect3dLayout& layout, d
       touch_time_(layout.legs.size(), 0.0),
       foot_before_(2 * layout.legs.size(), 0.0) {}
 
-void Insect3dBody::set_command(int leg, double command) { data_->ctrl[layout_.legs[leg].swing] = command; }
+void Insect3dBody::set_command(int leg, double command) { command_[leg] = command; }
 
 double Insect3dBody::leg_angle(int leg) const { return data_->qpos[layout_.legs[leg].hip_qpos]; }
 
@@ -89,6 +90,10 @@ void Insect3dBody::apply_switch_rule() {
     if (wanted_down_[leg]) down_[leg] = 1;
     else if (landed) down_[leg] = 0;
     data_->ctrl[l.lift] = down_[leg] ? layout_.foot_down_target : layout_.foot_up_target;
+    // A leg held down to be lifted waits with its hip idle: its swing command, forward, would
+    // push the body back through the foot still on the floor.
+    const bool waiting = down_[leg] && !wanted_down_[leg];
+    data_->ctrl[l.swing] = waiting ? 0.0 : command_[leg];
   }
 }
 

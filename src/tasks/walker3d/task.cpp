@@ -20,8 +20,8 @@ void declare_keys(Schema& s) {
   s.add({"task.control_step", T::Double, 0.1,
          "Time units per network step and command; a whole number of MuJoCo timesteps", 0.001, 1});
   s.add({"task.min_double_stance", T::Double, 0.3,
-         "A foot the controller lifts stays down until every foot it holds down has touched the floor this long "
-         "(time units; 0: lift at once, the planar rule)", 0, 10});
+         "A foot the controller lifts stays down, its hip idle, until every foot it holds down has touched the "
+         "floor this long (time units; 0: lift at once, the planar rule)", 0, 10});
   s.add({"task.settle", T::Double, 1.0, "Time units the body stands on all feet before a trial's clock starts", 0, 100});
 }
 

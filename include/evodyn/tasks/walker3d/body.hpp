@@ -62,8 +62,9 @@ struct Walk3dRecord {
 class Insect3dBody {
  public:
   // `model` outlives the body and is never written. One step() is `control_step` time units,
-  // which the caller makes a whole number of the model's mj_steps (Walker3dModel checks it). A foot the controller lifts stays down until every
-  // foot it holds down has touched the floor for `min_double_stance` time units (0: at once).
+  // which the caller makes a whole number of the model's mj_steps (Walker3dModel checks it).
+  // A foot the controller lifts stays down until every foot it holds down has touched the floor
+  // for `min_double_stance` time units (0: at once), its hip idle until the foot lifts.
   Insect3dBody(const mjModel* model, const Insect3dLayout& layout, double control_step, double min_double_stance);
 
   const Insect3dLayout& layout() const { return layout_; }
@@ -105,6 +106,7 @@ class Insect3dBody {
   double control_step_;
   int substeps_;
   double min_double_stance_;
+  std::vector<double> command_;  // the hip commands, applied by the switch rule
   std::vector<std::uint8_t> wanted_down_, down_, touching_;
   std::vector<std::uint8_t> touching_now_;  // scratch of read_contacts
   std::vector<double> touch_time_;   // how long each foot has been on the floor
