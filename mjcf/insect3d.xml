@@ -30,7 +30,7 @@
   unit), torso 30 x 10 x 3 of mass 1. The floor is the plane z = 0; only the feet and the belly
   collide with it (contype 2 against its conaffinity 2), friction 1.
     gravity 5 (length units per time unit squared). Real-insect gravity in these units is about
-      98; under it the lift servos cannot hold the body up: a planar tripod genome spends 58% of
+      98; under it the lift servos cannot hold the body up: a planar tripod genome spends 55% of
       its time on its belly and makes no headway (docs/TRANSFER.md). At 5 the body's weight
       (mass 1.31: torso 1, feet 0.05 each) is carried by the feet with each servo pressed by a
       fraction of a unit, and the planar insect's thrust of a few tenths per leg walks it. The
@@ -42,8 +42,8 @@
     swing: a foot up is raised to foot_up_target, the hip's height, above the bottom of the belly,
       so a body on no feet comes down on its belly (a fall).
     stretch: a supporting leg's foot may slide radially (+-3) against a spring of 0.05 that
-      brings it back in swing. The planar genome walks 0.63 per time unit with it, 0.47 with a
-      spring of 0.5 and 0.26 without the slide (docs/TRANSFER.md).
+      brings it back in swing. A planar tripod genome walks 0.81 per time unit with it, 0.71
+      with a spring of 0.5 and 0.31 without the slide (docs/TRANSFER.md).
     time: timestep 0.02; the task steps the network every 0.1 time units (task.control_step), five
       mj_steps with the feet and commands held.
   Task constants that belong to the body are custom numerics below:
