@@ -91,7 +91,6 @@ Insect3dLayout Insect3dLayout::from_model(const mjModel* m, const std::string& s
   layout.torso_body = torso;
   const int free = require_joint(m, find, "torso", mjJNT_FREE, "free", torso, "torso");
   layout.torso_qpos = m->jnt_qposadr[free];
-  layout.torso_dof = m->jnt_dofadr[free];
   layout.belly_geom = find.require(mjOBJ_GEOM, "belly", "geom");
   find.check(m->geom_bodyid[layout.belly_geom] == torso, "belly", "must be a geom of body 'torso'");
 

@@ -28,7 +28,7 @@ struct Leg3dLayout {
 
 struct Insect3dLayout {
   int torso_body = -1;
-  int torso_qpos = -1, torso_dof = -1;  // the free joint: position (3), then quaternion (4)
+  int torso_qpos = -1;  // the free joint's: position (3), then quaternion (4)
   int belly_geom = -1;
   std::vector<Leg3dLayout> legs;        // left side front to back, then right side
   LegNeighbours neighbours;
@@ -84,7 +84,6 @@ class Insect3dBody {
   void step();
 
   bool foot_down(int leg) const { return down_[leg] != 0; }
-  bool foot_touching(int leg) const { return touching_[leg] != 0; }
   bool fallen() const { return belly_touching_; }
   double leg_angle(int leg) const;
   // Displacement from the start along the start heading, and across it.
