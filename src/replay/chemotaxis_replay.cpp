@@ -20,26 +20,17 @@ constexpr double kDegree = std::numbers::pi / 180.0;
 
 TraceTable trial_table(const ChemotaxisLayout& layout, std::size_t trial, const ChemotaxisTrace& t) {
   TraceTable table;
-  auto add = [&](std::string name, std::vector<double> values) {
-    table.names.push_back(std::move(name));
-    table.columns.push_back(std::move(values));
-  };
-  add("trial", std::vector<double>(t.time.size(), static_cast<double>(trial)));
-  add("time", t.time);
-  add("x", t.x);
-  add("y", t.y);
-  add("heading", t.heading);
-  add("distance", t.distance);
-  auto per_step = [&](const std::vector<std::vector<double>>& rows, std::size_t k) {
-    std::vector<double> column;
-    for (const auto& row : rows) column.push_back(row[k]);
-    return column;
-  };
+  table.add("trial", std::vector<double>(t.time.size(), static_cast<double>(trial)));
+  table.add("time", t.time);
+  table.add("x", t.x);
+  table.add("y", t.y);
+  table.add("heading", t.heading);
+  table.add("distance", t.distance);
   for (std::size_t k = 0; k < layout.sensor_sites.size(); ++k)
-    add("intensity_" + layout.sensor_sites[k], per_step(t.intensity, k));
-  for (std::size_t n = 0; n < layout.neuron_names.size(); ++n) add("state_" + layout.neuron_names[n], per_step(t.state, n));
+    table.add("intensity_" + layout.sensor_sites[k], column_of(t.intensity, k));
+  for (std::size_t n = 0; n < layout.neuron_names.size(); ++n) table.add("state_" + layout.neuron_names[n], column_of(t.state, n));
   for (std::size_t n = 0; n < layout.neuron_names.size(); ++n)
-    add("output_" + layout.neuron_names[n], per_step(t.output, n));
+    table.add("output_" + layout.neuron_names[n], column_of(t.output, n));
   return table;
 }
 

@@ -11,6 +11,7 @@
 #include "evodyn/replay/replay.hpp"
 #include "evodyn/replay/trace_table.hpp"
 #include "evodyn/tasks/walker3d/trace.hpp"
+#include "walk_columns.hpp"
 
 namespace evodyn {
 namespace {
@@ -18,31 +19,18 @@ namespace {
 TraceTable walk3d_table(const Walk3dTrace& walk) {
   const GaitTrace& g = walk.gait;
   TraceTable table;
-  auto add = [&](std::string name, std::vector<double> values) {
-    table.names.push_back(std::move(name));
-    table.columns.push_back(std::move(values));
-  };
-  add("time", g.time);
-  add("distance", g.body_x);
-  add("velocity", g.body_velocity);
-  add("sideways", walk.sideways);
-  add("height", walk.height);
-  add("roll", walk.roll);
-  add("pitch", walk.pitch);
-  add("yaw", walk.yaw);
-  add("stable", std::vector<double>(g.stable.begin(), g.stable.end()));
-  auto per_step = [&](const auto& rows, std::size_t k) {
-    std::vector<double> column;
-    for (const auto& row : rows) column.push_back(static_cast<double>(row[k]));
-    return column;
-  };
-  for (std::size_t leg = 0; leg < g.legs.size(); ++leg) add("angle_" + g.legs[leg], per_step(g.leg_angle, leg));
-  for (std::size_t leg = 0; leg < g.legs.size(); ++leg) add("foot_down_" + g.legs[leg], per_step(g.foot_down, leg));
+  table.add("time", g.time);
+  table.add("distance", g.body_x);
+  table.add("velocity", g.body_velocity);
+  table.add("sideways", walk.sideways);
+  table.add("height", walk.height);
+  table.add("roll", walk.roll);
+  table.add("pitch", walk.pitch);
+  table.add("yaw", walk.yaw);
+  table.add("stable", std::vector<double>(g.stable.begin(), g.stable.end()));
+  add_leg_columns(table, g);
   return table;
 }
-
-// Walk k of a replay, as the planar walker's: its start does not depend on how many are played.
-Rng walk_rng(std::uint64_t seed, std::size_t k) { return Rng(stream_seed(seed, 0, k)); }
 
 double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 

@@ -12,6 +12,7 @@
 #include "evodyn/replay/replay.hpp"
 #include "evodyn/replay/trace_table.hpp"
 #include "evodyn/tasks/walker/task.hpp"
+#include "walk_columns.hpp"
 
 namespace evodyn {
 namespace {
@@ -19,29 +20,16 @@ namespace {
 TraceTable walk_table(const WalkTrace& walk) {
   const GaitTrace& g = walk.gait;
   TraceTable table;
-  auto add = [&](std::string name, std::vector<double> values) {
-    table.names.push_back(std::move(name));
-    table.columns.push_back(std::move(values));
-  };
-  add("time", g.time);
-  add("body_x", g.body_x);
-  add("body_velocity", g.body_velocity);
-  add("stable", std::vector<double>(g.stable.begin(), g.stable.end()));
-  auto per_step = [&](const auto& rows, std::size_t k) {
-    std::vector<double> column;
-    for (const auto& row : rows) column.push_back(static_cast<double>(row[k]));
-    return column;
-  };
-  for (std::size_t leg = 0; leg < g.legs.size(); ++leg) add("angle_" + g.legs[leg], per_step(g.leg_angle, leg));
-  for (std::size_t leg = 0; leg < g.legs.size(); ++leg) add("foot_down_" + g.legs[leg], per_step(g.foot_down, leg));
-  for (std::size_t n = 0; n < walk.neuron_names.size(); ++n) add("out_" + walk.neuron_names[n], per_step(walk.outputs, n));
-  for (std::size_t n = 0; n < walk.neuron_names.size(); ++n) add("state_" + walk.neuron_names[n], per_step(walk.states, n));
-  for (std::size_t n = 0; n < walk.neuron_names.size(); ++n) add("input_" + walk.neuron_names[n], per_step(walk.inputs, n));
+  table.add("time", g.time);
+  table.add("body_x", g.body_x);
+  table.add("body_velocity", g.body_velocity);
+  table.add("stable", std::vector<double>(g.stable.begin(), g.stable.end()));
+  add_leg_columns(table, g);
+  for (std::size_t n = 0; n < walk.neuron_names.size(); ++n) table.add("out_" + walk.neuron_names[n], column_of(walk.outputs, n));
+  for (std::size_t n = 0; n < walk.neuron_names.size(); ++n) table.add("state_" + walk.neuron_names[n], column_of(walk.states, n));
+  for (std::size_t n = 0; n < walk.neuron_names.size(); ++n) table.add("input_" + walk.neuron_names[n], column_of(walk.inputs, n));
   return table;
 }
-
-// Walk k of a replay: its start and neuron states do not depend on how many walks are played.
-Rng walk_rng(std::uint64_t seed, std::size_t k) { return Rng(stream_seed(seed, 0, k)); }
 
 std::string condition(const WalkTrace& walk) { return walk.sensors ? "with sensors" : "without sensors"; }
 

@@ -13,7 +13,21 @@ namespace evodyn {
 struct TraceTable {
   std::vector<std::string> names;
   std::vector<std::vector<double>> columns;  // [column][step]
+
+  void add(std::string name, std::vector<double> values) {
+    names.push_back(std::move(name));
+    columns.push_back(std::move(values));
+  }
 };
+
+// Entry k of every row of per-step rows (rows[step][k]), as a column.
+template <class Rows>
+std::vector<double> column_of(const Rows& rows, std::size_t k) {
+  std::vector<double> column;
+  column.reserve(rows.size());
+  for (const auto& row : rows) column.push_back(static_cast<double>(row[k]));
+  return column;
+}
 
 // The header line, then one line per step, each number in its shortest round-trip form.
 std::string table_csv_header(const TraceTable& table);

@@ -2,34 +2,17 @@
 // counts, hips, masses, ranges) runs without a code change.
 #include <cmath>
 
-#include "evodyn/base/error.hpp"
+#include "evodyn/sim/part_names.hpp"
 #include "evodyn/tasks/walker/body.hpp"
 #include "evodyn/tasks/walker/leg_labels.hpp"
 
 namespace evodyn {
 namespace {
 
-class NameFinder {
- public:
-  NameFinder(const mjModel* m, const std::string& source) : m_(m), source_(source) {}
-
-  int require(mjtObj type, const std::string& name, const char* what) const {
-    const int id = mj_name2id(m_, type, name.c_str());
-    if (id < 0) throw Error(source_ + ": missing " + what + " '" + name + "' (see the naming convention in mjcf/insect.xml)");
-    return id;
-  }
-  void check(bool ok, const std::string& name, const std::string& problem) const {
-    if (!ok) throw Error(source_ + ": " + name + ": " + problem);
-  }
-
- private:
-  const mjModel* m_;
-  const std::string& source_;
-};
 
 // The leg's rest direction and hip axis in the torso's frame, its length, and the thrust a unit
 // command makes in stance: the hip's torque at full command over the lever of the leg.
-void read_leg_geometry(const mjModel* m, const NameFinder& find, LegLayout& leg) {
+void read_leg_geometry(const mjModel* m, const PartNames& find, LegLayout& leg) {
   find.check(m->jnt_pos[3 * leg.hip_joint] == 0 && m->jnt_pos[3 * leg.hip_joint + 1] == 0 &&
                  m->jnt_pos[3 * leg.hip_joint + 2] == 0,
              "hip_" + leg.label, "must sit at the origin of body 'leg_" + leg.label + "' (the hip)");
@@ -45,7 +28,7 @@ void read_leg_geometry(const mjModel* m, const NameFinder& find, LegLayout& leg)
   leg.thrust_gain = m->actuator_gear[6 * leg.actuator] / leg.length;
 }
 
-LegLayout read_leg(const mjModel* m, const NameFinder& find, const std::string& label, char side, int segment,
+LegLayout read_leg(const mjModel* m, const PartNames& find, const std::string& label, char side, int segment,
                    int torso) {
   LegLayout leg;
   leg.label = label;
@@ -96,7 +79,7 @@ LegLayout read_leg(const mjModel* m, const NameFinder& find, const std::string& 
 }  // namespace
 
 InsectLayout InsectLayout::from_model(const mjModel* m, const std::string& source) {
-  const NameFinder find(m, source);
+  const PartNames find(m, source, "mjcf/insect.xml");
   InsectLayout layout;
   layout.torso_body = find.require(mjOBJ_BODY, "torso", "body");
   const int forward = find.require(mjOBJ_JOINT, "torso_x", "joint");

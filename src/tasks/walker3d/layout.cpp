@@ -1,40 +1,14 @@
 // Reading the 3-D insect from the names of its parts (the convention at the top of
 // mjcf/insect3d.xml), so an edited body runs without a code change.
-#include <cmath>
-#include <limits>
 
-#include "evodyn/base/error.hpp"
+#include "evodyn/sim/part_names.hpp"
 #include "evodyn/tasks/walker3d/body.hpp"
 
 namespace evodyn {
 namespace {
 
-class NameFinder {
- public:
-  NameFinder(const mjModel* m, const std::string& source) : m_(m), source_(source) {}
-
-  int require(mjtObj type, const std::string& name, const char* what) const {
-    const int id = mj_name2id(m_, type, name.c_str());
-    if (id < 0)
-      throw Error(source_ + ": missing " + what + " '" + name + "' (see the naming convention in mjcf/insect3d.xml)");
-    return id;
-  }
-  void check(bool ok, const std::string& name, const std::string& problem) const {
-    if (!ok) throw Error(source_ + ": " + name + ": " + problem);
-  }
-  double numeric(const char* name) const {
-    const double value = custom_numeric(m_, name, std::numeric_limits<double>::quiet_NaN());
-    check(std::isfinite(value), name, "missing custom numeric (see the naming convention in mjcf/insect3d.xml)");
-    return value;
-  }
-
- private:
-  const mjModel* m_;
-  const std::string& source_;
-};
-
 // The joint `name` of `body`, of `type`.
-int require_joint(const mjModel* m, const NameFinder& find, const std::string& name, mjtJoint type,
+int require_joint(const mjModel* m, const PartNames& find, const std::string& name, mjtJoint type,
                   const char* type_name, int body, const std::string& body_name) {
   const int j = find.require(mjOBJ_JOINT, name, "joint");
   find.check(m->jnt_type[j] == type && m->jnt_bodyid[j] == body, name,
@@ -42,7 +16,7 @@ int require_joint(const mjModel* m, const NameFinder& find, const std::string& n
   return j;
 }
 
-int require_actuator(const mjModel* m, const NameFinder& find, const std::string& name, int joint,
+int require_actuator(const mjModel* m, const PartNames& find, const std::string& name, int joint,
                      const std::string& joint_name) {
   const int a = find.require(mjOBJ_ACTUATOR, name, "actuator");
   find.check(m->actuator_trntype[a] == mjTRN_JOINT && m->actuator_trnid[2 * a] == joint, name,
@@ -50,7 +24,7 @@ int require_actuator(const mjModel* m, const NameFinder& find, const std::string
   return a;
 }
 
-Leg3dLayout read_leg(const mjModel* m, const NameFinder& find, const LegLabel& name, int torso) {
+Leg3dLayout read_leg(const mjModel* m, const PartNames& find, const LegLabel& name, int torso) {
   const std::string& label = name.label;
   Leg3dLayout leg;
   leg.name = name;
@@ -85,7 +59,7 @@ Leg3dLayout read_leg(const mjModel* m, const NameFinder& find, const LegLabel& n
 }  // namespace
 
 Insect3dLayout Insect3dLayout::from_model(const mjModel* m, const std::string& source) {
-  const NameFinder find(m, source);
+  const PartNames find(m, source, "mjcf/insect3d.xml");
   Insect3dLayout layout;
   const int torso = find.require(mjOBJ_BODY, "torso", "body");
   layout.torso_body = torso;
