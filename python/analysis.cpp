@@ -31,7 +31,7 @@ void bind_analysis(py::module_& m) {
                               {.seed = seed, .lesion = lesion, .duration = duration, .transient = transient,
                                .tolerance = tolerance},
                               set);
-          const WalkTrace first = all.walk(0);
+          const GaitWalk first = all.walk(0);
           std::vector<GaitSummary> summaries = {all.analyze(first)};
           for (int k = 1; k < walks; ++k) summaries.push_back(all.analyze(all.walk(static_cast<std::uint64_t>(k))));
           report = all.report(first, summaries);

@@ -137,7 +137,7 @@ TEST_F(StagesCli, AChemotaxisRunIsRefused) {
                 "--set run.final_candidates=1 --quiet --out " + run_dir.string()).status, 0);
   const auto r = run("analyze stages --run " + run_dir.string());
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("gait analysis needs a walker or leg genome"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("gait analysis needs a walker, walker3d or leg genome"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -93,7 +93,7 @@ TEST_F(GaitCli, AnalyzeGaitRejectsOtherTasks) {
       testing::write_genome_file(root_ / "chemo.json", testing::random_genome(testing::defaults("chemotaxis"), 1));
   const testing::CliOutcome r = run("analyze gait --genome " + path.string());
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("needs a walker or leg genome"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("needs a walker, walker3d or leg genome"), std::string::npos) << r.err;
 }
 
 }  // namespace

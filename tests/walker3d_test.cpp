@@ -7,10 +7,12 @@
 #include <numbers>
 #include <string>
 
+#include "evodyn/analysis/gait_walks.hpp"
 #include "evodyn/base/read_file.hpp"
 #include "evodyn/eval/evaluator.hpp"
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/tasks/walker3d/task.hpp"
+#include "evodyn/tasks/walker3d/trace.hpp"
 #include "support/experiments.hpp"
 #include "support/genome_files.hpp"
 #include "support/random_params.hpp"
@@ -164,6 +166,26 @@ TEST(Walker3dTask, PlaysAPlanarWalkerGenomeUnchanged) {
   const double error = model->start_episode()->evaluate(moved.parameters, rng);
   EXPECT_TRUE(std::isfinite(error));
   EXPECT_LE(error, model->worst_error());
+}
+
+TEST(Walker3dGait, AnalyzesTheWalkTheReplayPlaysWithTheBellyAsTheFall) {
+  Config planar = testing::defaults("walker");
+  planar.set("task.duration", 20.0);
+  const testing::ScratchFolder scratch;
+  const auto path = testing::write_genome_file(scratch / "best.json", testing::random_genome(planar, 11));
+  const GenomeRecord genome =
+      genome_for_task(testing::read_genome(path), "walker3d", path.string(), testing::test_tasks());
+  const GaitWalks walks(genome, path.string(), {.seed = 4});
+  const GaitWalk walk = walks.walk(2);
+
+  Rng rng(stream_seed(4, 0, 2));  // a replay's walk 2 with --seed 4
+  const Walk3dTrace trace = trace_walk3d(*load_model(genome.config), genome.parameters, rng, false, 20.0);
+  EXPECT_EQ(walk.distance, trace.record.distance);
+  EXPECT_EQ(walk.gait.foot_down, trace.gait.foot_down);
+  ASSERT_EQ(walk.gait.legs.size(), 6u);
+  const GaitSummary summary = walks.analyze(walk);
+  ASSERT_TRUE(summary.stable_fraction.has_value());  // the belly off the floor
+  ASSERT_TRUE(summary.tripod.has_value());
 }
 
 TEST(Walker3dTask, GenomeOfAnotherArchitectureIsOneLineNamingTheCounts) {

@@ -1,4 +1,4 @@
-// evodyn analyze gait: walk a saved walker (or leg) genome and report its gait: speed,
+// evodyn analyze gait: walk a saved walker, walker3d or leg genome and report its gait: speed,
 // stepping frequency, duty factor, phases relative to L1, the tripod verdict and the
 // distance from the best-fitting tripod of the first walk, and with --walks N how often
 // N walks from fresh starts were stable tripods.
@@ -130,7 +130,7 @@ Command analyze_gait_command() {
   return CommandRun([o] {
     const WalkRequest request{o->genome, o->seed, o->lesion, o->duration, o->transient, o->tolerance};
     const GaitWalks walks = load_walks(request);
-    const WalkTrace walk = walks.walk(0);
+    const GaitWalk walk = walks.walk(0);
     // The other walks spread over the ranks of an MPI job, if there is one; all N are tallied.
     std::vector<GaitSummary> summaries = {walks.analyze(walk)};
     if (o->walks > 1) {

@@ -94,7 +94,7 @@ Command analyze_stages_command() {
       const GaitWalks walks(genome, source.string(), settings);
       generations.push_back(walk_generation(walks, entry.generation, entry.error, o->walks));
     }
-    const bool hexapod = config.task_name() == "walker";
+    const bool hexapod = config.task_name() != "leg";
     assign_stages(generations, hexapod);
     nlohmann::json summary = stages_to_json(generations, hexapod);
     if (!o->figure.empty())

@@ -91,7 +91,7 @@ Command evolve_command() {
   return {"evolve", "Evolve controllers for an experiment into a run folder, or resume one", [](CLI::App& app) {
   struct Options {
     ExperimentOptions experiment;
-    std::string model, out, resume;
+    std::string model, out, resume, from;
     std::int64_t pause_after = 0;
     bool quiet = false;
   };
@@ -99,6 +99,7 @@ Command evolve_command() {
   o->experiment.add_to(app, false);
   app.add_option("--model", o->model, "Swap the body: another MJCF file (sets task.model)");
   app.add_option("--out", o->out, "Run folder (default: runs/<config name>-seed<N>)");
+  app.add_option("--from", o->from, "Start the population around a saved genome (sets run.from), e.g. a planar walker's best.json for walker3d");
   app.add_option("--resume", o->resume, "Continue the run in this folder from its checkpoint");
   app.add_option("--pause-after", o->pause_after, "Stop resumably after this many generations")
       ->check(CLI::Validator([](const std::string& n) { return n.starts_with('-') ? "must not be negative" : ""; },
@@ -117,7 +118,7 @@ Command evolve_command() {
 
     if (!o->resume.empty()) {
       if (!o->experiment.config_path.empty() || !o->experiment.assignments.empty() || o->experiment.seed ||
-          !o->model.empty() || !o->out.empty())
+          !o->model.empty() || !o->out.empty() || !o->from.empty())
         throw Error("--resume continues a run as it was configured: only --threads, --pause-after and --quiet may go with it");
       const RunSummary summary = resume_run(o->resume, tasks(), options);
       finish_line();
@@ -130,6 +131,7 @@ Command evolve_command() {
         throw Error("--model: task '" + config.task_name() + "' has no body model (no task.model key)");
       config.set("task.model", o->model);
     }
+    if (!o->from.empty()) config.set("run.from", o->from);
     std::filesystem::path out = o->out;
     if (out.empty())
       out = std::filesystem::path("runs") / (std::filesystem::path(o->experiment.config_path).stem().string() +

@@ -10,7 +10,7 @@ GenerationWalks walk_generation(const GaitWalks& genome, std::int64_t generation
   g.error = error;
   g.walks = walks;
   for (int k = 0; k < walks; ++k) {
-    const WalkTrace trace = genome.walk(static_cast<std::uint64_t>(k));
+    const GaitWalk trace = genome.walk(static_cast<std::uint64_t>(k));
     const GaitSummary s = genome.analyze(trace);
     double onsets = 0.0;
     for (const auto& leg : s.legs) onsets += leg.swing_onsets;

@@ -2,6 +2,7 @@
 
 #include "evodyn/analysis/gait_tally.hpp"
 #include "evodyn/base/error.hpp"
+#include "evodyn/tasks/walker3d/trace.hpp"
 
 namespace evodyn {
 
@@ -9,20 +10,26 @@ GaitWalks::GaitWalks(GenomeRecord genome, const std::string& source, const GaitW
                      const std::function<void(Config&)>& overrides)
     : genome_(std::move(genome)), source_(source), settings_(settings) {
   const std::string& task = genome_.config.task_name();
-  if (task != "walker" && task != "leg")
-    throw Error(source_ + ": a '" + task + "' genome; gait analysis needs a walker or leg genome");
+  if (task != "walker" && task != "walker3d" && task != "leg")
+    throw Error(source_ + ": a '" + task + "' genome; gait analysis needs a walker, walker3d or leg genome");
   if (overrides) overrides(genome_.config);
-  model_ = load_walker_model(genome_.config);
+  if (genome_.config.task_name() == "walker3d") physical_ = load_walker3d_model(genome_.config);
+  else planar_ = load_walker_model(genome_.config);
   duration_ = settings_.duration > 0.0 ? settings_.duration : genome_.config.get_double("task.duration");
   options_ = {.transient = settings_.transient.value_or(0.25 * duration_), .tripod_tolerance = settings_.tolerance};
 }
 
-WalkTrace GaitWalks::walk(std::uint64_t k) const {
+GaitWalk GaitWalks::walk(std::uint64_t k) const {
   Rng rng(stream_seed(settings_.seed, 0, k));
-  return trace_walk(*model_, genome_.parameters, rng, settings_.lesion, duration_);
+  if (physical_) {
+    Walk3dTrace walk = trace_walk3d(*physical_, genome_.parameters, rng, settings_.lesion, duration_);
+    return {std::move(walk.gait), walk.sensors, walk.record.distance};
+  }
+  WalkTrace walk = trace_walk(*planar_, genome_.parameters, rng, settings_.lesion, duration_);
+  return {std::move(walk.gait), walk.sensors, walk.distance};
 }
 
-nlohmann::json GaitWalks::report(const WalkTrace& first, std::span<const GaitSummary> summaries) const {
+nlohmann::json GaitWalks::report(const GaitWalk& first, std::span<const GaitSummary> summaries) const {
   nlohmann::json j = gait_to_json(summaries.front());
   j["genome"] = source_;
   j["model"] = genome_.config.get_string("task.model");

@@ -77,6 +77,13 @@ Schema core_schema() {
   s.add({"run.rescore_draws", T::Int, std::int64_t{100}, "Fresh noisy draws used to re-score the final best genome", 0, 1e7});
   s.add({"run.final_candidates", T::Int, std::int64_t{10}, "The best saved structures re-scored at the end; best.json is the one with the lowest mean (1: the best single draw)", 1, 1e6});
   s.add({"run.selection_draws", T::Int, std::int64_t{30}, "Fresh draws per final candidate when choosing best.json (apart from the reporting draws)", 1, 1e7});
+  s.add({"run.from", T::String, std::string(),
+         "A saved genome (best.json) to start the population around instead of at random: the genome and "
+         "copies with each bit flipped at run.from_flip_rate, on its DPE intervals (evodyn evolve --from)",
+         -inf, inf, {}, std::nullopt, std::nullopt, true});
+  s.add({"run.from_flip_rate", T::Double, 0.02,
+         "Per-bit flip probability of the copies of the run.from genome (its first member is the genome itself)", 0, 1,
+         {}, std::nullopt, std::nullopt, true});
   return s;
 }
 

@@ -53,6 +53,21 @@ GeneticAlgorithm::GeneticAlgorithm(GaSettings settings, Encoding encoding, std::
   survivors_.assign(n, 0);
 }
 
+void GeneticAlgorithm::start_around(const Bits& genome, const std::vector<Interval>& intervals, double flip_rate) {
+  if (trials_ > 0 || generation_ > 0) throw Error("GA: a population can only be started around a genome before generation 0");
+  if (genome.size() != encoding_.bit_count())
+    throw Error("GA: the start genome has " + std::to_string(genome.size()) + " bits, the encoding " +
+                std::to_string(encoding_.bit_count()));
+  if (intervals.size() != encoding_.param_count())
+    throw Error("GA: the start genome has " + std::to_string(intervals.size()) + " intervals, the encoding " +
+                std::to_string(encoding_.param_count()) + " parameters");
+  if (!(flip_rate >= 0.0 && flip_rate <= 1.0)) throw Error("GA: the start flip rate must be in [0, 1]");
+  encoding_.intervals() = intervals;
+  std::fill(population_.begin(), population_.end(), genome);
+  std::fill(mutated_.begin(), mutated_.end(), 0);
+  ga::mutate(std::span(population_).subspan(1), flip_rate, rng_, mutated_);
+}
+
 double GeneticAlgorithm::effective_crossover_rate() const {
   const bool off = settings_.mode == SearchMode::SelectionOnly || settings_.mode == SearchMode::MutationOnly;
   return off ? 0.0 : settings_.crossover_rate;

@@ -37,7 +37,7 @@ def test_behavior_is_the_cli_report(chemotaxis_run):
 
 
 def test_analyses_refuse_a_genome_of_the_other_task(chemotaxis_run, walker_run):
-    with pytest.raises(evodyn.Error, match="gait analysis needs a walker or leg genome"):
+    with pytest.raises(evodyn.Error, match="gait analysis needs a walker, walker3d or leg genome"):
         evodyn.analyze_gait(evodyn.Genome.load(chemotaxis_run / "best.json"))
     with pytest.raises(evodyn.Error, match="not a chemotaxis genome"):
         evodyn.analyze_behavior(evodyn.Genome.load(walker_run / "best.json"))

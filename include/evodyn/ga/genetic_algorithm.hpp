@@ -90,6 +90,11 @@ class GeneticAlgorithm {
   std::int64_t trials() const { return trials_; }
   const std::vector<Bits>& population() const { return population_; }
 
+  // Before generation 0 is recorded: replaces the random population by `genome` and copies of it
+  // with each bit flipped at `flip_rate` (drawn from the GA's stream), decoded on `intervals`
+  // (a saved genome's DPE intervals, so it keeps its values). DPE's counts start afresh.
+  void start_around(const Bits& genome, const std::vector<Interval>& intervals, double flip_rate);
+
   // Indices of the current population to evaluate (every one under option 'a').
   std::vector<std::size_t> needs_evaluation() const;
   // Errors of those genomes, in the same order; updates statistics, best and saved structures.
