@@ -71,18 +71,8 @@ void replay_walker3d(const GenomeRecord& genome, const ReplayOptions& options) {
     walks.push_back(std::move(entry));
     recordings.push_back(std::move(walk));
   }
-  nlohmann::json summary;
-  summary["task"] = genome.config.task_name();
-  summary["model"] = genome.config.get_string("task.model");
-  summary["gravity"] = genome.config.get_double("task.gravity");
-  summary["lesion"] = options.lesion_sensors;
-  summary["seed"] = options.seed;
-  summary["walks"] = walks;
-  write_file_atomically(options.out / "summary.json", summary.dump(2) + "\n");
-  if (!gnuplot_available()) {
-    if (options.warn) options.warn("gnuplot not found, figures skipped");
-    return;
-  }
+  const nlohmann::json gravity = {{"gravity", genome.config.get_double("task.gravity")}};
+  if (!write_walk_summary(gravity, genome, options, std::move(walks))) return;
   for (int k = 0; k < count; ++k) {
     throw_if_stop_requested();
     save_gait_diagram(recordings[k].gait, options.out / ("gait_" + std::to_string(k) + ".png"), "Gait (3-D insect)");

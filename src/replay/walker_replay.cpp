@@ -85,17 +85,7 @@ void replay_walker(const GenomeRecord& genome, const ReplayOptions& options) {
                      {"gait", gait_to_json(gait)}});
     recordings.push_back(std::move(walk));
   }
-  nlohmann::json summary;
-  summary["task"] = genome.config.task_name();
-  summary["model"] = genome.config.get_string("task.model");
-  summary["lesion"] = options.lesion_sensors;
-  summary["seed"] = options.seed;
-  summary["walks"] = walks;
-  write_file_atomically(options.out / "summary.json", summary.dump(2) + "\n");
-  if (!gnuplot_available()) {
-    if (options.warn) options.warn("gnuplot not found, figures skipped");
-    return;
-  }
+  if (!write_walk_summary(nlohmann::json::object(), genome, options, std::move(walks))) return;
   for (int k = 0; k < count; ++k) {
     throw_if_stop_requested();
     const WalkTrace& walk = recordings[k];
