@@ -66,14 +66,10 @@ TEST(StartAround, OnlyBeforeGenerationZeroIsRecorded) {
 // A tiny walker3d experiment that starts around `from`.
 Config walker3d_from(const std::filesystem::path& from) {
   Config config = testing::defaults("walker3d");
-  config.set("task.duration", 2.0);
-  config.set("ga.population_size", std::int64_t{4});
-  config.set("ga.total_trials", std::int64_t{4});
-  config.set("run.threads", std::int64_t{1});
-  config.set("run.rescore_draws", std::int64_t{0});
-  config.set("run.final_candidates", std::int64_t{1});
+  for (const char* assignment : {"task.duration=2", "ga.population_size=4", "ga.total_trials=4", "run.threads=1",
+                                 "run.rescore_draws=0", "run.final_candidates=1", "run.from_flip_rate=0"})
+    config.set_from_string(assignment);
   config.set("run.from", from.string());
-  config.set("run.from_flip_rate", 0.0);
   return config;
 }
 
