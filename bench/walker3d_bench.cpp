@@ -3,8 +3,10 @@
 // mj_steps) under a scripted tripod, and one under the 30-neuron network of a random genome.
 // The argument is the MuJoCo timestep in thousandths; each benchmark also reports how a scripted
 // tripod walks one trial (220 time units) at that timestep, to compare against half of it.
+// EVODYN_WALKER3D_MODEL=FILE measures another MJCF (a variant of the body) the same way.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <numbers>
 
 #include "evodyn/experiment/experiment.hpp"
@@ -21,6 +23,7 @@ constexpr double kTripodPeriod = 6.0;
 std::shared_ptr<const Walker3dModel> model_at(const benchmark::State& state) {
   Config config = experiment_defaults("walker3d", shipped_task_kinds());
   config.set("task.mujoco_timestep", static_cast<double>(state.range(0)) / 1000.0);
+  if (const char* variant = std::getenv("EVODYN_WALKER3D_MODEL")) config.set("task.model", std::string(variant));
   return load_walker3d_model(config);
 }
 

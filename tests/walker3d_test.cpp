@@ -87,6 +87,20 @@ TEST(Walker3dBody, StandsOnFeetItNeverLifts) {
   EXPECT_LT(walk.max_roll, 0.01);
 }
 
+TEST(Walker3dBody, CountsMuJoCoWarningsOfAWalkWithoutPrintingThem) {
+  EXPECT_EQ(hold_feet(*default_model(), true, 5.0).mujoco_warnings, 0);
+  // Room for two contacts: six feet on the floor fill the contact buffer at every step.
+  const testing::ScratchFolder scratch;
+  std::string xml = read_file(std::string(EVODYN_SOURCE_DIR) + "/mjcf/insect3d.xml");
+  const std::string size = "<size njmax=\"100\" nconmax=\"20\"/>";
+  ASSERT_NE(xml.find(size), std::string::npos);
+  xml.replace(xml.find(size), size.size(), "<size njmax=\"100\" nconmax=\"2\"/>");
+  write_file_atomically(scratch / "cramped.xml", xml);
+  Config config = testing::defaults("walker3d");
+  config.set("task.model", (scratch / "cramped.xml").string());
+  EXPECT_GT(hold_feet(*load_model(config), true, 5.0).mujoco_warnings, 0);
+}
+
 TEST(Walker3dBody, FallsOnItsBellyWhenEveryFootLifts) {
   const Walk3dRecord walk = hold_feet(*default_model(), false, 30.0);
   EXPECT_GE(walk.falls, 1);

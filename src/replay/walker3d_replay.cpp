@@ -43,7 +43,8 @@ nlohmann::json record_json(const Walk3dRecord& r, double duration) {
           {"slip", r.slip},
           {"max_roll_degrees", degrees(r.max_roll)},
           {"max_pitch_degrees", degrees(r.max_pitch)},
-          {"heading_drift_degrees", degrees(r.heading_drift)}};
+          {"heading_drift_degrees", degrees(r.heading_drift)},
+          {"mujoco_warnings", r.mujoco_warnings}};
 }
 
 }  // namespace

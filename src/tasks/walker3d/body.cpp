@@ -167,6 +167,8 @@ const Walk3dRecord& Insect3dBody::record() {
   record_.sideways = sideways();
   record_.heading_drift = wrapped(attitude().yaw - start_heading_);
   record_.slip = body_path_ > 0 ? foot_path_ / body_path_ : 0.0;
+  record_.mujoco_warnings = 0;
+  for (const mjWarningStat& warning : data_->warning) record_.mujoco_warnings += warning.number;
   return record_;
 }
 

@@ -57,6 +57,9 @@ struct Walk3dRecord {
   double slip = 0.0;           // path of the feet on the floor over the body's path meanwhile
   double sideways = 0.0;       // displacement across the start heading
   double distance = 0.0;       // displacement along the start heading
+  // MuJoCo warnings raised during the walk (a full contact or constraint buffer, bad
+  // accelerations, ...): counted here, never printed.
+  int mujoco_warnings = 0;
 };
 
 class Insect3dBody {
