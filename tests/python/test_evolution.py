@@ -5,7 +5,8 @@ import pandas as pd
 import pytest
 
 import evodyn
-from conftest import CHEMOTAXIS, config_path
+from conftest import CHEMOTAXIS, config_path, sets
+from conftest import evodyn as cli
 
 def numbers(log):
     """Wall time is the only column that differs between identical runs."""
@@ -68,3 +69,16 @@ def test_a_folder_that_holds_a_run_is_refused(chemotaxis_run):
         evodyn.Evolution(config, out=chemotaxis_run).step()
     with pytest.raises(evodyn.Error, match="checkpoint.json"):
         evodyn.Evolution.resume(chemotaxis_run / "no_such_run")
+
+
+def test_a_run_started_around_a_genome_is_the_cli_run(walker_run, tmp_path):
+    """run.from in the config is `evodyn evolve --from`: a planar walker fine-tuned on the 3-D insect."""
+    tiny = {"task.duration": 2.0, "ga.population_size": 4, "ga.total_trials": 8, "ga.structures_saved": 2,
+            "run.final_candidates": 1, "run.rescore_draws": 0}
+    genome = walker_run / "best.json"
+    cli("evolve", "--config", config_path("walker3d_finetune"), *sets(tiny), "--from", genome, "--threads", 2,
+        "--quiet", "--out", tmp_path / "cli")
+    config = evodyn.Config.load(config_path("walker3d_finetune"), {**tiny, "run.from": str(genome)})
+    evodyn.Evolution(config, out=tmp_path / "py", threads=2).run()
+    same_run(tmp_path / "py", tmp_path / "cli")
+    assert (tmp_path / "py" / "from.json").read_bytes() == genome.read_bytes()
