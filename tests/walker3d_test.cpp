@@ -11,6 +11,7 @@
 #include "evodyn/base/read_file.hpp"
 #include "evodyn/eval/evaluator.hpp"
 #include "evodyn/io/atomic_file.hpp"
+#include "evodyn/tasks/walker/varied_insect.hpp"
 #include "evodyn/tasks/walker3d/task.hpp"
 #include "evodyn/tasks/walker3d/trace.hpp"
 #include "support/experiments.hpp"
@@ -76,6 +77,32 @@ TEST(Walker3dBody, MissingLiftJointIsOneLineNamingIt) {
     const std::string message = e.what();
     EXPECT_NE(message.find("missing joint 'lift_L2'"), std::string::npos) << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+}
+
+TEST(Walker3dBody, EvodynBodyVariesItAndTheVariantWalksAsWalker3d) {
+  const testing::ScratchFolder scratch;
+  const InsectVariation variation{.legs_per_side = 2, .leg_length = 18.0, .hip_range = 0.6};
+  const VariedInsect insect = make_varied_insect("insect3d.xml", variation, "varied.xml");
+  EXPECT_EQ(insect.legs, (std::vector<std::string>{"L1", "L2", "R1", "R2"}));
+  write_file_atomically(scratch / "varied.xml", insect.xml);
+  Config config = testing::defaults("walker3d");
+  config.set("task.model", (scratch / "varied.xml").string());
+  const auto model = load_model(config);
+  const mjModel* m = model->body_model();
+  for (const Leg3dLayout& leg : model->layout().legs) {
+    EXPECT_NEAR(leg.angle_max, 0.6, 1e-12);
+    // The foot sits a leg's length from its hip, and still lifts and stretches.
+    EXPECT_NEAR(std::abs(m->body_pos[3 * m->geom_bodyid[leg.foot_geom] + 1]), 18.0, 1e-12);
+    EXPECT_GE(leg.lift, 0);
+    EXPECT_GE(leg.stretch_qpos, 0);
+  }
+  EXPECT_EQ(hold_feet(*model, true, 5.0).falls, 0);  // it stands on its four feet
+  try {
+    make_varied_insect("insect3d.xml", {.velocity_decay = 1.0}, "varied.xml");
+    FAIL() << "a velocity decay was put on a free torso";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no joint named torso_x"), std::string::npos) << e.what();
   }
 }
 

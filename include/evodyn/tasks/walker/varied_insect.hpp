@@ -27,7 +27,8 @@ struct VariedInsect {
 
 // `evodyn body`: the varied insect from the MJCF file `from` (a bare name such as insect.xml
 // is looked up among the shipped files), checked to load in MuJoCo and to read as a walker
-// with legs; `out` names it in errors. Nothing is written.
+// with legs, or, from the 3-D insect (insect3d.xml: a free torso), as a walker3d body; `out`
+// names it in errors. Nothing is written.
 VariedInsect make_varied_insect(const std::string& from, const InsectVariation& variation, const std::string& out);
 
 }  // namespace evodyn
