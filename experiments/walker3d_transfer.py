@@ -162,6 +162,19 @@ def film(evodyn, name, planar_genome, tuned_genome, out, figures):
     fig.savefig(figures / "transfer-side-by-side.png", dpi=110)
 
 
+def gait_figure(path, name, walks):
+    """Walk 0's gait diagram on the planar insect, on the 3-D insect unchanged, and fine-tuned."""
+    plt = pyplot()
+    panels = [("planar", "planar insect"), ("3d", "3-D insect, unchanged"), ("finetuned", "3-D insect, fine-tuned")]
+    fig, axes = plt.subplots(len(panels), 1, figsize=(9, 3.1 * len(panels)))
+    for axis, (suffix, label) in zip(axes, panels):
+        axis.imshow(plt.imread(walks / f"{name}-{suffix}" / "gait_0.png"))
+        axis.set_title(f"{name}, {label} (start 0)", fontsize=9)
+        axis.axis("off")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5], help="the acceptance runs transferred")
@@ -228,6 +241,7 @@ def main():
     speed_figure(figures / "transfer-speeds.png", results)
     filmed = max(accepted, key=lambda n: results[n]["fine-tuned"]["speed"])
     film(evodyn, filmed, sources[filmed][1], tuned_genomes[filmed], out / "film", figures)
+    gait_figure(figures / "transfer-gaits.png", filmed, out / "walks")
     print("\n" + report)
     print(f"table: {out / 'table.md'}; figure: {figures / 'transfer-speeds.png'}")
 
