@@ -38,6 +38,7 @@ WALK = 220.0
 TRANSFER_SHARE = 0.6
 FINETUNED_SHARE = 0.9
 LEGS = ["L1", "L2", "L3", "R1", "R2", "R3"]
+STAGES = ["push", "falling", "stable", "tripod", "pronk"]
 
 
 def measure(evodyn, genome, out, task=None):
@@ -207,11 +208,14 @@ def main():
               f"({transferred['walks_with_falls']} falling walks), fine-tuned {tuned['speed']:.3f} "
               f"({tuned['walks_with_falls']} falling walks)", flush=True)
 
-    from_scratch = {}
+    from_scratch, stages = {}, {}
     for seed in a.scratch:
         spec = RunSpec(Experiment("walker3d", "configs/walker3d.toml", "walker", {}), seed)
         done = scratch.bring_up_to_date(spec)
         from_scratch[seed] = measure(evodyn, scratch.folder(spec) / "best.json", out / "walks" / f"scratch-seed{seed}")
+        # The paper's evolutionary stages, from each tenth generation's best walked three times.
+        stages[seed] = evodyn.json("analyze", "stages", "--run", scratch.folder(spec), "--walks", 3, "--every", 10,
+                                   "--figure", REPO / a.figures / f"transfer-scratch-stages-seed{seed}.png")
         print(f"scratch seed {seed} ({done}): {from_scratch[seed]['speed']:.3f}", flush=True)
 
     accepted = [n for n in results if n.startswith("fixed-")]
@@ -226,6 +230,11 @@ def main():
         lines.append(row(f"{name}, 3-D fine-tuned", bodies["fine-tuned"], planar_speed))
     for seed, m in from_scratch.items():
         lines.append(row(f"walker3d from scratch, seed {seed}", m))
+    lines += ["", "## From scratch: the first generation (of every tenth) in each evolutionary stage", "",
+              "| seed | " + " | ".join(STAGES) + " | in the paper's order |", "|---|" + "---|" * (len(STAGES) + 1)]
+    for seed, s in stages.items():
+        firsts = [str(s["first"].get(stage)) if s["first"].get(stage) is not None else "never" for stage in STAGES]
+        lines.append(f"| {seed} | " + " | ".join(firsts) + f" | {'yes' if s['in_order'] else 'no'} |")
     lines += ["", "## Swing phases relative to L1 (cycles, circular mean over the walks)", "", phase_table(results),
               "", "## Verdicts", "",
               f"- Transfer (3-D speed >= {TRANSFER_SHARE:.0%} of planar, no fall in {WALKS} walks): "
