@@ -176,11 +176,9 @@ double WalkerEpisode::evaluate(std::span<const double> params, Rng& rng) {
 void WalkerEpisode::play(std::span<const double> params, Rng& rng, int trial, StepObserver& observer) {
   configure(params);
   const WalkerSettings& settings = model_.settings();
-  const bool mixed = settings.sensors == SensorCondition::Mixed;
-  const int start_index = mixed ? trial / 2 : trial;
-  for (int k = 0; k <= start_index; ++k) start_ = model_.draw_start(rng, body_.layout());
-  const bool sensors = mixed ? trial % 2 == 0 : settings.sensors == SensorCondition::On;
-  run(start_, sensors, settings.duration, [&] {
+  const PlayedTrial played = played_trial(settings.sensors, trial);
+  for (int k = 0; k <= played.start_index; ++k) start_ = model_.draw_start(rng, body_.layout());
+  run(start_, played.sensors, settings.duration, [&] {
     body_.refresh_kinematics();
     observer.on_step(body_.model(), body_.data(), body_.time());
   });

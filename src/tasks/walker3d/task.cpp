@@ -120,11 +120,9 @@ double Walker3dEpisode::evaluate(std::span<const double> params, Rng& rng) {
 void Walker3dEpisode::play(std::span<const double> params, Rng& rng, int trial, StepObserver& observer) {
   configure(params);
   const Walker3dSettings& settings = model_.settings();
-  const bool mixed = settings.sensors == SensorCondition::Mixed;
-  const int start_index = mixed ? trial / 2 : trial;
-  for (int k = 0; k <= start_index; ++k) start_ = model_.draw_start(rng);
-  const bool sensors = mixed ? trial % 2 == 0 : settings.sensors == SensorCondition::On;
-  records_.assign(1, run(start_, sensors, settings.duration,
+  const PlayedTrial played = played_trial(settings.sensors, trial);
+  for (int k = 0; k <= played.start_index; ++k) start_ = model_.draw_start(rng);
+  records_.assign(1, run(start_, played.sensors, settings.duration,
                          [&] { observer.on_step(body_.model(), body_.data(), body_.time()); }));
 }
 

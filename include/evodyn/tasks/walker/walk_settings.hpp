@@ -64,4 +64,17 @@ double mean_walk_error(const WalkSettings& settings, DrawStart&& draw_start, Tri
   return total / runs;
 }
 
+// Which start a played trial walks and whether its sensor is on: trial k is start k, and under
+// "mixed" trials 2k and 2k + 1 are start k with the sensor and without it, the order in which
+// mean_walk_error walks them.
+struct PlayedTrial {
+  int start_index = 0;
+  bool sensors = true;
+};
+
+inline PlayedTrial played_trial(SensorCondition condition, int trial) {
+  if (condition == SensorCondition::Mixed) return {trial / 2, trial % 2 == 0};
+  return {trial, condition == SensorCondition::On};
+}
+
 }  // namespace evodyn
