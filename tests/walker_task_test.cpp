@@ -45,6 +45,17 @@ std::string generated_body(int legs_per_side, const testing::ScratchFolder& scra
   return path;
 }
 
+TEST(PlayedTrial, MixedTrialsWalkEachStartWithThenWithoutTheSensor) {
+  for (int trial = 0; trial < 6; ++trial) {
+    const PlayedTrial mixed = played_trial(SensorCondition::Mixed, trial);
+    EXPECT_EQ(mixed.start_index, trial / 2);
+    EXPECT_EQ(mixed.sensors, trial % 2 == 0);
+    EXPECT_EQ(played_trial(SensorCondition::On, trial).start_index, trial);
+    EXPECT_TRUE(played_trial(SensorCondition::On, trial).sensors);
+    EXPECT_FALSE(played_trial(SensorCondition::Off, trial).sensors);
+  }
+}
+
 TEST(WalkerTask, LegControllerHas40ParametersAnd160Bits) {
   const Config config = evodyn::testing::defaults("leg");
   auto task = evodyn::testing::make_task(config);
