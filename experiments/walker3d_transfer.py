@@ -60,6 +60,8 @@ def measure(evodyn, genome, out, task=None):
         "slip": mean_of(walks, "slip"), "roll": max_of(walks, "max_roll_degrees"),
         "pitch": max_of(walks, "max_pitch_degrees"),
         "drift": mean_of(walks, "heading_drift_degrees", abs),
+        "duty": sum(w["gait"]["duty_factor"] for w in walks) / len(walks),
+        "frequency": sum(w["gait"]["step_frequency"] for w in walks) / len(walks),
         "phases": circular_phases(walks),
     }
 
@@ -97,11 +99,23 @@ def row(name, m, planar_speed=None):
     share = f"{100 * m['speed'] / planar_speed:.0f}%" if planar_speed else "-"
     return (f"| {name} | {m['speed']:.3f} ({m['speed_min']:.3f} .. {m['speed_max']:.3f}) | {share} | "
             f"{m['walks_with_falls']} of {WALKS} ({m['falls']}) | {m['tripods']} of {WALKS} | {cell(m['slip'])} | "
-            f"{cell(m['roll'], 1)}°, {cell(m['pitch'], 1)}° | {cell(m['drift'], 1)}° |")
+            f"{degrees_cell(m['roll'], m['pitch'])} | {'-' if m['drift'] is None else format(m['drift'], '.1f') + '°'} | "
+            f"{m['duty']:.2f} | "
+            f"{m['frequency']:.3f} |")
 
 
 HEADER = ("| genome, body | speed, mean (min .. max) | of planar | walks with a fall (falls) | tripod verdicts | "
-          "slip | largest roll, pitch | heading drift, mean abs. |\n|---|---|---|---|---|---|---|---|")
+          "slip | largest roll, pitch | heading drift, mean abs. | duty factor | steps per time unit |\n"
+          "|---|---|---|---|---|---|---|---|---|---|")
+
+
+def phase_cell(phase):
+    # A phase of 0.998 is L1's own: printed 0.00, not 1.00.
+    return "-" if phase is None else f"{round(phase, 2) % 1.0:.2f}"
+
+
+def degrees_cell(roll, pitch):
+    return "-" if roll is None else f"{roll:.1f}°, {pitch:.1f}°"
 
 
 def phase_table(results):
@@ -109,7 +123,7 @@ def phase_table(results):
     for name, bodies in results.items():
         for body, m in bodies.items():
             if m is not None:
-                lines.append(f"| {name}, {body} | " + " | ".join(cell(m['phases'].get(l), 2) for l in LEGS) + " |")
+                lines.append(f"| {name}, {body} | " + " | ".join(phase_cell(m['phases'].get(l)) for l in LEGS) + " |")
     return "\n".join(lines)
 
 
