@@ -153,7 +153,7 @@ def speed_figure(path, results):
 
 
 def film(evodyn, name, planar_genome, tuned_genome, out, figures):
-    """The genome unchanged and fine-tuned on the 3-D insect, side by side: a GIF and a filmstrip."""
+    """The genome unchanged and fine-tuned on the 3-D insect, side by side: a video and a filmstrip."""
     import subprocess
     plt = pyplot()
     clips = []
@@ -164,10 +164,9 @@ def film(evodyn, name, planar_genome, tuned_genome, out, figures):
                    "--width", 320, "--height", 240, "--camera-distance", 60, "--azimuth", 60, "--elevation", -20,
                    "--frames-every", 0, "--filmstrip-frames", 5, "--out", folder)
         clips.append(folder)
-    gif = figures / "transfer-side-by-side.gif"
     subprocess.run(["ffmpeg", "-loglevel", "error", "-y", "-i", clips[0] / "video.mp4", "-i", clips[1] / "video.mp4",
-                    "-filter_complex", "[0:v][1:v]hstack,split[a][b];[a]palettegen=max_colors=64[p];[b][p]paletteuse",
-                    gif], check=True)
+                    "-filter_complex", "[0:v][1:v]hstack", "-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf", "28",
+                    figures / "transfer-side-by-side.mp4"], check=True)
     fig, axes = plt.subplots(2, 1, figsize=(10, 4.6))
     for axis, folder, label in zip(axes, clips, ("unchanged", "fine-tuned on the 3-D insect")):
         axis.imshow(plt.imread(folder / "filmstrip.png"))
@@ -228,7 +227,8 @@ def main():
         done = scratch.bring_up_to_date(spec)
         from_scratch[seed] = measure(evodyn, scratch.folder(spec) / "best.json", out / "walks" / f"scratch-seed{seed}")
         # The paper's evolutionary stages, from each tenth generation's best walked three times.
-        stages[seed] = evodyn.json("analyze", "stages", "--run", scratch.folder(spec), "--walks", 3, "--every", 10,
+        stages[seed] = evodyn.json("analyze", "stages", "--run", scratch.folder(spec).relative_to(REPO), "--walks", 3,
+                                   "--every", 10,
                                    "--figure", REPO / a.figures / f"transfer-scratch-stages-seed{seed}.png")
         print(f"scratch seed {seed} ({done}): {from_scratch[seed]['speed']:.3f}", flush=True)
 
