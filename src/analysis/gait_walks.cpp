@@ -2,6 +2,7 @@
 
 #include "evodyn/analysis/gait_tally.hpp"
 #include "evodyn/base/error.hpp"
+#include "evodyn/base/rng.hpp"
 #include "evodyn/tasks/walker3d/trace.hpp"
 
 namespace evodyn {
@@ -20,7 +21,7 @@ GaitWalks::GaitWalks(GenomeRecord genome, const std::string& source, const GaitW
 }
 
 GaitWalk GaitWalks::walk(std::uint64_t k) const {
-  Rng rng(stream_seed(settings_.seed, 0, k));
+  Rng rng(draw_seed(settings_.seed, k));
   if (physical_) {
     Walk3dTrace walk = trace_walk3d(*physical_, genome_.parameters, rng, settings_.lesion, duration_);
     return {std::move(walk.gait), walk.sensors, walk.record.distance};

@@ -18,7 +18,7 @@ Rescore rescore(Evaluator& evaluator, const std::vector<double>& params, std::ui
     const std::int64_t n = std::min(kBatch, draws - first);
     const std::vector<std::vector<double>> batch(static_cast<std::size_t>(n), params);
     std::vector<std::uint64_t> seeds(static_cast<std::size_t>(n));
-    for (std::int64_t k = 0; k < n; ++k) seeds[k] = stream_seed(seed, 0, static_cast<std::uint64_t>(first + k));
+    for (std::int64_t k = 0; k < n; ++k) seeds[k] = draw_seed(seed, static_cast<std::uint64_t>(first + k));
     const BatchResult result = evaluator.evaluate(batch, seeds);
     errors.insert(errors.end(), result.errors.begin(), result.errors.end());
     r.diverged += static_cast<std::int64_t>(result.diverged);

@@ -3,6 +3,7 @@
 #include "choices.hpp"
 #include "evodyn/base/error.hpp"
 #include "evodyn/base/read_file.hpp"
+#include "evodyn/config/json_text.hpp"
 
 namespace evodyn {
 namespace {
@@ -102,8 +103,12 @@ GenomeRecord genome_for_task(GenomeRecord genome, const std::string& task_name, 
   return genome;
 }
 
+GenomeRecord parse_genome(const std::string& text, const std::filesystem::path& path, TaskCatalog catalog) {
+  return genome_from_json(parse_json_text(text, path.string() + ": "), path.string(), catalog);
+}
+
 GenomeRecord read_genome(const std::filesystem::path& path, TaskCatalog catalog) {
-  return genome_from_json(parse_json_file(path), path.string(), catalog);
+  return parse_genome(read_file(path), path, catalog);
 }
 
 }  // namespace evodyn

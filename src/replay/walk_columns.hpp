@@ -4,7 +4,6 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 
-#include "evodyn/base/rng.hpp"
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/io/plot.hpp"
 #include "evodyn/replay/replay.hpp"
@@ -18,9 +17,6 @@ inline void add_leg_columns(TraceTable& table, const GaitTrace& gait) {
   for (std::size_t leg = 0; leg < gait.legs.size(); ++leg) table.add("angle_" + gait.legs[leg], column_of(gait.leg_angle, leg));
   for (std::size_t leg = 0; leg < gait.legs.size(); ++leg) table.add("foot_down_" + gait.legs[leg], column_of(gait.foot_down, leg));
 }
-
-// Walk k of a replay: its start and neuron states do not depend on how many walks are played.
-inline Rng walk_rng(std::uint64_t seed, std::size_t k) { return Rng(stream_seed(seed, 0, k)); }
 
 // Writes summary.json: `summary` (what the body adds) with the genome's task and body, the
 // replay's settings and its walks. Returns whether the figures can be drawn (false, after a

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "evodyn/analysis/gait.hpp"
+#include "evodyn/base/rng.hpp"
 #include "evodyn/base/stop_request.hpp"
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/io/plot.hpp"
@@ -57,7 +58,7 @@ void replay_walker3d(const GenomeRecord& genome, const ReplayOptions& options) {
   std::vector<Walk3dTrace> recordings;
   for (int k = 0; k < count; ++k) {
     throw_if_stop_requested();  // between whole files
-    Rng rng = walk_rng(options.seed, static_cast<std::size_t>(k));
+    Rng rng(draw_seed(options.seed, static_cast<std::uint64_t>(k)));
     Walk3dTrace walk = trace_walk3d(*model, genome.parameters, rng, options.lesion_sensors, options.duration);
     const std::string name = "trace_" + std::to_string(k) + ".csv";
     const TraceTable table = walk3d_table(walk);
@@ -82,7 +83,7 @@ void replay_walker3d(const GenomeRecord& genome, const ReplayOptions& options) {
 
 TraceTable play_walker3d_trial(const GenomeRecord& genome, const PlayOptions& options) {
   const auto model = load_walker3d_model(genome.config);
-  Rng rng = walk_rng(options.seed, options.trial);
+  Rng rng(draw_seed(options.seed, options.trial));
   return walk3d_table(trace_walk3d(*model, genome.parameters, rng, options.lesion_sensors, 0.0));
 }
 

@@ -7,6 +7,7 @@
 
 #include "evodyn/analysis/gait.hpp"
 #include "evodyn/io/atomic_file.hpp"
+#include "evodyn/base/rng.hpp"
 #include "evodyn/base/stop_request.hpp"
 #include "evodyn/io/plot.hpp"
 #include "evodyn/replay/replay.hpp"
@@ -68,7 +69,7 @@ void replay_walker(const GenomeRecord& genome, const ReplayOptions& options) {
   std::vector<WalkTrace> recordings;
   for (int k = 0; k < count; ++k) {
     throw_if_stop_requested();  // between whole files
-    Rng rng = walk_rng(options.seed, static_cast<std::size_t>(k));
+    Rng rng(draw_seed(options.seed, static_cast<std::uint64_t>(k)));
     std::span<const double> fractions;
     if (!options.starts.empty()) fractions = options.starts[k];
     WalkTrace walk = trace_walk(*model, genome.parameters, rng, options.lesion_sensors, options.duration, fractions);
@@ -98,7 +99,7 @@ void replay_walker(const GenomeRecord& genome, const ReplayOptions& options) {
 
 TraceTable play_walker_trial(const GenomeRecord& genome, const PlayOptions& options) {
   const auto model = load_walker_model(genome.config);
-  Rng rng = walk_rng(options.seed, options.trial);
+  Rng rng(draw_seed(options.seed, options.trial));
   return walk_table(trace_walk(*model, genome.parameters, rng, options.lesion_sensors, 0.0));
 }
 

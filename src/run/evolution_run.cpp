@@ -4,7 +4,6 @@
 
 #include "evodyn/base/error.hpp"
 #include "evodyn/base/json_integer.hpp"
-#include "evodyn/base/read_file.hpp"
 #include "evodyn/base/stop_request.hpp"
 #include "evodyn/config/config_toml.hpp"
 #include "evodyn/eval/evaluator.hpp"
@@ -61,9 +60,11 @@ class EvolutionRun {
   }
 
   // run.from: the population starts around a saved genome rather than at random.
-  void start_around_saved_genome() {
-    const StartGenome start = read_start_genome(config_.get_string("run.from"), ga_.encoding(), config_, catalog_);
+  // Returns the genome file's text, for the run folder's own copy.
+  std::string start_around_saved_genome() {
+    StartGenome start = read_start_genome(config_.get_string("run.from"), ga_.encoding(), config_, catalog_);
     ga_.start_around(start.bits, start.intervals, config_.get_double("run.from_flip_rate"));
+    return std::move(start.text);
   }
 
   void write_initial_files() {
@@ -304,13 +305,13 @@ RunSummary summary_of_finished(const Checkpoint& c, const fs::path& dir, const f
 RunSummary start_run(const Config& config, const fs::path& dir, TaskCatalog catalog, const RunOptions& options) {
   check_new_run_folder(dir);
   EvolutionRun run(config, dir, catalog, options);  // a bad task config fails here, before the folder exists
-  const std::string& from = config.get_string("run.from");
-  if (!from.empty()) run.start_around_saved_genome();
+  const bool from_genome = !config.get_string("run.from").empty();
+  const std::string from_text = from_genome ? run.start_around_saved_genome() : std::string();
   std::error_code error;
   fs::create_directories(dir, error);
   if (error) throw Error(dir.string() + ": cannot create the run folder: " + error.message());
   // The run's own copy of where it started: the file named may change or go after the run began.
-  if (!from.empty()) write_file_atomically(dir / "from.json", read_file(from));
+  if (from_genome) write_file_atomically(dir / "from.json", from_text);
   run.write_initial_files();
   return run.run();
 }

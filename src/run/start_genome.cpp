@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "evodyn/base/error.hpp"
+#include "evodyn/base/read_file.hpp"
 #include "evodyn/experiment/experiment.hpp"
 #include "evodyn/io/genome_file.hpp"
 
@@ -26,9 +27,11 @@ std::string text_of(const Interval& i) {
 StartGenome read_start_genome(const std::filesystem::path& path, const Encoding& encoding, const Config& config,
                               TaskCatalog catalog) {
   const std::string source = "run.from: " + path.string();
+  std::string text;
   const GenomeRecord genome = [&] {
     try {
-      return read_genome(path, catalog);
+      text = read_file(path);
+      return parse_genome(text, path, catalog);
     } catch (const Error& e) {
       throw Error(std::string("run.from: ") + e.what());
     }
@@ -55,7 +58,7 @@ StartGenome read_start_genome(const std::filesystem::path& path, const Encoding&
     if (!inside(genome.intervals[p], encoding.intervals()[p]))
       return fail(params[p].name + "'s interval " + text_of(genome.intervals[p]) + " lies outside this run's range " +
                   text_of(encoding.intervals()[p]));
-  return {genome.bits, genome.intervals};
+  return {genome.bits, genome.intervals, std::move(text)};
 }
 
 }  // namespace evodyn

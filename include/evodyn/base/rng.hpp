@@ -23,6 +23,10 @@ constexpr std::uint64_t stream_seed(std::uint64_t run_seed, std::uint64_t genera
   return mix64(mix64(mix64(run_seed) ^ generation) ^ index);
 }
 
+// Seed of draw k of whatever a seed draws outside a run (replays' walks, analyses' walks,
+// re-scoring draws), so that `evodyn replay`'s walk k and `evodyn analyze gait`'s walk k are one walk.
+constexpr std::uint64_t draw_seed(std::uint64_t seed, std::uint64_t k) { return stream_seed(seed, 0, k); }
+
 class Rng {
  public:
   using result_type = std::uint64_t;

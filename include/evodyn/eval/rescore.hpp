@@ -13,7 +13,7 @@ struct Rescore {
   double std = 0.0;  // sample standard deviation (n - 1)
   std::int64_t diverged = 0;
 };
-// Scores one genome over `draws` fresh noisy draws, draw k seeded by stream_seed(seed, 0, k).
+// Scores one genome over `draws` fresh noisy draws, draw k seeded by draw_seed(seed, k).
 Rescore rescore(Evaluator& evaluator, const std::vector<double>& params, std::uint64_t seed, std::int64_t draws);
 
 }  // namespace evodyn

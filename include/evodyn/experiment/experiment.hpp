@@ -41,6 +41,8 @@ std::string files_read_text(const Config& config);
 // Reads a genome file and checks it against the architecture of its task: the parameter and
 // bit counts must match. Errors name the file.
 GenomeRecord read_genome(const std::filesystem::path& path, TaskCatalog catalog);
+// The same for a genome file's text, read by the caller (which keeps it); `path` names it in errors.
+GenomeRecord parse_genome(const std::string& text, const std::filesystem::path& path, TaskCatalog catalog);
 GenomeRecord genome_from_json(const nlohmann::json& j, const std::string& source, TaskCatalog catalog);
 // The genome in an experiment of another task kind (a planar "walker" genome on the 3-D insect,
 // "walker3d"): every key both kinds know keeps its value; task.model and the keys only the other

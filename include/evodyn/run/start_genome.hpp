@@ -5,6 +5,7 @@
 // flipped at run.from_flip_rate, on the genome's own DPE intervals, so that it decodes to the
 // values it was scored with.
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "evodyn/config/config.hpp"
@@ -16,6 +17,7 @@ namespace evodyn {
 struct StartGenome {
   Bits bits;
   std::vector<Interval> intervals;
+  std::string text;  // the file as read, kept so that the run's from.json is the genome it started from
 };
 
 // Reads the genome at `path` and checks it against the run's `encoding` and `config`: the same
