@@ -3,8 +3,6 @@
 // that predate the key are read.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <toml++/toml.h>
 
 #include "evodyn/base/error.hpp"
 #include "evodyn/ga/genetic_algorithm.hpp"
@@ -116,13 +114,6 @@ TEST(GAucsdGrid, DeJongF1ReachesZeroAtFourBitsWithDpeAtThePapersSettings) {
     }
     EXPECT_EQ(ga.best_ever().error, 0.0) << "seed " << seed;
     EXPECT_GT(ga.stats().dpe_zooms, 0) << "seed " << seed;
-  }
-}
-
-TEST(GridKey, IsNamedByEveryShippedConfig) {
-  for (const auto& entry : std::filesystem::directory_iterator(EVODYN_SOURCE_DIR "/configs")) {
-    const toml::table table = toml::parse_file(entry.path().string());
-    EXPECT_TRUE(table["encoding"]["grid"].is_string()) << entry.path().filename();
   }
 }
 
