@@ -1,0 +1,97 @@
+#!/usr/bin/env python3
+"""Checks the chemotaxis behaviour classifiers against labels given by eye to replayed trials.
+
+`evodyn analyze behavior` sorts each trial's path near the patch (stop, small circle, orbit, patrol,
+irregular) and its approach far from it (klinotaxis, tropotaxis, other) by numeric rules
+(include/evodyn/analysis/chemotaxis_behavior.hpp). Tests pin each rule's boundaries on drawn
+paths; this checks the rules against what a person sees in real replays.
+
+    python3 experiments/chemotaxis_labels.py sheets   # draws the trials, without the classifier's verdicts
+    (label each trial by eye in docs/labels/chemotaxis_trials.csv)
+    python3 experiments/chemotaxis_labels.py compare  # the classifier against the labels
+
+`sheets` plays TRIALS random starts (seed SEED, twice the task's T, as the analysis plays them) of
+each agent in docs/labels/chemotaxis_trials.csv's agent list and draws, per trial, the whole path and
+a view of 70 px around the patch, numbered, into runs/chemotaxis-labels/sheet-K.png. The labeller
+sees nothing the classifier computes. `compare` runs `evodyn analyze behavior` on the same starts
+and writes the agreement, label by label, to runs/chemotaxis-labels/agreement.md.
+"""
+import argparse
+import csv
+import sys
+from collections import Counter
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from reproduction import figures, measures  # noqa: E402
+from reproduction.report import write_atomically  # noqa: E402
+from reproduction.runs import Evodyn  # noqa: E402
+
+REPO = Path(__file__).resolve().parent.parent
+LABELS = REPO / "docs/labels/chemotaxis_trials.csv"
+OUT = REPO / "runs/chemotaxis-labels"
+TRIALS, SEED, DURATION, ZOOM, PER_SHEET = 3, 4000, 200.0, 70, 6
+COLUMNS = ["agent", "trial", "near_patch", "far_approach", "note"]
+
+
+def read_labels():
+    with open(LABELS, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def agents(rows):
+    return list(dict.fromkeys(r["agent"] for r in rows))
+
+
+def sheets(evodyn):
+    half = measures.model_numeric(REPO, "chemotaxis.xml", "arena_half_width")
+    patch = measures.model_numeric(REPO, "chemotaxis.xml", "patch_radius")
+    panels, number = [], 0
+    for agent in agents(read_labels()):
+        out = OUT / "replays" / agent.replace("/", "_")
+        trials = measures.chemotaxis_replay(evodyn, REPO / agent, out, random_starts=TRIALS, duration=DURATION, seed=SEED)
+        for k in sorted(trials):
+            number += 1
+            panels.append(figures.path_panel(f"{number}: {agent} trial {k}", [trials[k]], half, patch))
+            panels.append(figures.path_panel(f"{number}: near the patch", [trials[k]], half, patch, zoom=ZOOM))
+    per = 2 * PER_SHEET
+    for s in range(0, len(panels), per):
+        figures.save(OUT / f"sheet-{s // per + 1}.png", panels[s:s + per], columns=4, width=1600, row_height=400)
+    print(f"{number} trials drawn in {OUT}/sheet-*.png")
+
+
+def compare(evodyn):
+    rows = read_labels()
+    verdicts = {}
+    for agent in agents(rows):
+        b = evodyn.json("analyze", "behavior", "--genome", REPO / agent, "--starts", TRIALS, "--seed", SEED)
+        for k, t in enumerate(b["trials"]):
+            verdicts[(agent, k)] = (t["near_patch"]["class"], t["approach"]["far"]["class"])
+    lines = []
+    for field, index in (("near_patch", 0), ("far_approach", 1)):
+        pairs = [(r[field], verdicts[(r["agent"], int(r["trial"]))][index]) for r in rows if r[field]]
+        agree = sum(a == b for a, b in pairs)
+        lines += [f"## {field.replace('_', ' ')}: the classifier agrees on {agree} of {len(pairs)} trials", "",
+                  "| label by eye | classifier | trials |", "|---|---|---|"]
+        lines += [f"| {a} | {b} | {n} |" for (a, b), n in sorted(Counter(pairs).items())]
+        lines += [""]
+        disagreements = [f"{r['agent']} trial {r['trial']} ({r[field]} by eye, "
+                         f"{verdicts[(r['agent'], int(r['trial']))][index]} by the classifier)"
+                         for r in rows if r[field] and r[field] != verdicts[(r["agent"], int(r["trial"]))][index]]
+        lines += ["Disagreements: " + ("; ".join(disagreements) if disagreements else "none") + ".", ""]
+    write_atomically(OUT / "agreement.md", "\n".join(lines))
+    print("\n".join(lines))
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("mode", choices=["sheets", "compare"])
+    p.add_argument("--evodyn", default="build/bin/evodyn")
+    a = p.parse_args()
+    OUT.mkdir(parents=True, exist_ok=True)
+    (sheets if a.mode == "sheets" else compare)(Evodyn(a.evodyn, REPO))
+
+
+if __name__ == "__main__":
+    main()
