@@ -58,5 +58,14 @@ def gait_panel(title, trace, since=0.0):
     return panel
 
 
+def strip_panel(title, ylabel, groups, logy=False):
+    """One column of points per group (label, values): each point one agent or run."""
+    panel = Panel(title=title, ylabel=ylabel, logy=logy, key="off", xrange=(-0.5, len(groups) - 0.5),
+                  xtics=[(label, k) for k, (label, _) in enumerate(groups)])
+    for k, (_, values) in enumerate(groups):
+        panel.lines.append(Line([k] * len(values), list(values), "", PALETTE[k % len(PALETTE)], 1.5, "points"))
+    return panel
+
+
 def save(path, panels, columns=1, width=640, row_height=280):
     draw(path, panels, columns=columns, width=width, row_height=row_height)

@@ -30,6 +30,7 @@ class Panel:
     square: bool = False
     shapes: list = field(default_factory=list)   # gnuplot "set object ..." bodies
     ytics: list | None = None                    # [(label, position)]
+    xtics: list | None = None                    # [(label, position)]
     key: str = "top right"
 
 
@@ -54,10 +55,11 @@ def panel_script(panel, index):
          "unset object"]
     s.append(f"set xrange [{panel.xrange[0]}:{panel.xrange[1]}]" if panel.xrange else "set xrange [*:*]")
     s.append(f"set yrange [{panel.yrange[0]}:{panel.yrange[1]}]" if panel.yrange else "set yrange [*:*]")
-    if panel.ytics is not None:
-        s.append("set ytics (" + ", ".join(f"{quoted(label)} {pos}" for label, pos in panel.ytics) + ")")
-    else:
-        s.append("set ytics autofreq")
+    for axis, tics in (("x", panel.xtics), ("y", panel.ytics)):
+        if tics is not None:
+            s.append(f"set {axis}tics (" + ", ".join(f"{quoted(label)} {pos}" for label, pos in tics) + ")")
+        else:
+            s.append(f"set {axis}tics autofreq")
     for k, shape in enumerate(panel.shapes, start=1):
         s.append(f"set object {k} {shape}")
     blocks, plots = [], []

@@ -24,6 +24,8 @@ class Experiment:
     runs: dict           # scale -> number of runs (seeds 1..n)
     # Name of the experiment whose run k's best.json becomes task.leg_controller of run k.
     leg_controller_from: str | None = None
+    # KEY=VALUE settings on top of the config and the scale's budget: the condition a claim varies.
+    sets: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -59,6 +61,25 @@ EXPERIMENTS = [
     Experiment("walker_mixed", "configs/walker_mixed.toml", "walker", {"quick": 1, "paper": 2}),
     Experiment("walker_modular", "configs/walker_modular.toml", "walker", {"quick": 1, "paper": 3},
                leg_controller_from="leg_reflexive"),
+    # Section 3.2's remarks on the evaluation, each a condition of the standard chemotaxis run.
+    # Evaluation time: T of 50 and 200 beside the standard 100.
+    Experiment("chemotaxis_duration_50", "configs/chemotaxis.toml", "chemotaxis", {"quick": 2, "paper": 3},
+               sets=("task.duration=50",)),
+    Experiment("chemotaxis_duration_200", "configs/chemotaxis.toml", "chemotaxis", {"quick": 2, "paper": 3},
+               sets=("task.duration=200",)),
+    # Far against near evaluation points: all eight starts at 0.85 or at 0.3 of the half-diagonal.
+    Experiment("chemotaxis_far_starts", "configs/chemotaxis.toml", "chemotaxis", {"quick": 2, "paper": 3},
+               sets=("task.start_distance=[0.85]",)),
+    Experiment("chemotaxis_near_starts", "configs/chemotaxis.toml", "chemotaxis", {"quick": 2, "paper": 3},
+               sets=("task.start_distance=[0.3]",)),
+    # Fewer than three evaluation points: 1, 2 and 4 far starts, T fixed as in the paper (a jittered
+    # T would itself penalise passing by).
+    *(Experiment(f"chemotaxis_starts_{n}", "configs/chemotaxis.toml", "chemotaxis", {"quick": 2, "paper": 3},
+                 sets=(f"task.start_count={n}", "task.start_distance=[0.85]", "task.duration_jitter=0"))
+      for n in (1, 2, 4)),
+    # Premature convergence at population 100 against the standard runs' 500, same trial budget.
+    Experiment("chemotaxis_population_100", "configs/chemotaxis.toml", "chemotaxis", {"quick": 3, "paper": 5},
+               sets=("ga.population_size=100",)),
 ]
 
 # Paper scale keeps every config's Appendix settings; quick scale shrinks the budgets so that
@@ -106,7 +127,7 @@ def run_specs(scale, selected, runs_dir):
         if e.name not in wanted:
             continue
         for seed in range(1, run_count(e, scale) + 1):
-            assignments = list(BUDGETS[scale][e.family].assignments())
+            assignments = list(BUDGETS[scale][e.family].assignments()) + list(e.sets)
             if e.leg_controller_from:
                 source = experiment(e.leg_controller_from)
                 source_seed = (seed - 1) % run_count(source, scale) + 1
