@@ -51,6 +51,35 @@ def fisher_exact_p(k1, n1, k2, n2):
     return min(1.0, sum(p for p in map(table_probability, tables) if p <= observed * (1 + 1e-9)))
 
 
+def binomial_tail(k, n, p, upper):
+    """P(X >= k) if upper else P(X <= k), for X ~ Binomial(n, p)."""
+    ks = range(k, n + 1) if upper else range(0, k + 1)
+    return sum(comb(n, j) * p ** j * (1 - p) ** (n - j) for j in ks)
+
+
+def rate_interval(k, n, level=0.95):
+    """Clopper-Pearson exact interval of a rate seen as k successes of n: each end is where the
+    binomial tail beyond the count has (1 - level) / 2, found by bisection."""
+    alpha = (1 - level) / 2
+
+    def solve(tail_at, target):  # tail_at(p) rises with p
+        lo, hi = 0.0, 1.0
+        for _ in range(60):
+            mid = (lo + hi) / 2
+            lo, hi = (mid, hi) if tail_at(mid) < target else (lo, mid)
+        return (lo + hi) / 2
+
+    low = 0.0 if k == 0 else solve(lambda p: binomial_tail(k, n, p, upper=True), alpha)
+    high = 1.0 if k == n else solve(lambda p: 1 - binomial_tail(k, n, p, upper=False), 1 - alpha)
+    return low, high
+
+
+def rate_text(k, n):
+    """'k of n (95% interval lo-hi%)'."""
+    low, high = rate_interval(k, n)
+    return f"{k} of {n} (95% interval {100 * low:.0f}-{100 * high:.0f}%)"
+
+
 def count_verdict(k, n, paper_k, paper_n):
     """(verdict, p): reproduced when k of n is consistent with the paper's count and some run
     succeeded (none of three is consistent with two of three, but reproduces nothing); partly when
@@ -70,7 +99,7 @@ def count_rule(paper_k, paper_n, earlier):
 
 def count_lines(k, n, paper_k, paper_n, earlier_verdict):
     verdict, p = count_verdict(k, n, paper_k, paper_n)
-    return verdict, ["", f"{k} of {n} against the paper's {paper_k} of {paper_n}: Fisher's exact p = {p:.3g}, "
+    return verdict, ["", f"{rate_text(k, n)} against the paper's {paper_k} of {paper_n}: Fisher's exact p = {p:.3g}, "
                          f"{'consistent' if p >= COUNT_ALPHA else 'not consistent'}. The earlier rule's verdict: "
                          f"{earlier_verdict}."]
 

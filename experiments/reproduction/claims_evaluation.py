@@ -5,7 +5,7 @@ import math
 import statistics
 
 from . import figures
-from .claims import Claim, Finding, NOT, NOT_RUN, PARTLY, REPRODUCED, number, table
+from .claims import Claim, Finding, NOT, NOT_RUN, PARTLY, REPRODUCED, number, rate_text, table
 from .claims_chemotaxis import STANDARD, paths
 from .claims_search import SOLVED
 from .gnuplot import Line
@@ -156,9 +156,10 @@ def population_size(study):
     if sizes[SMALL_POPULATION] == sizes[STANDARD]:
         return Finding(NOT_RUN, f"both arms have population {sizes[STANDARD]} at this scale.", numbers,
                        ["population_convergence.png"])
-    share = {name: sum(map(premature, runs)) / len(runs) for name, runs in arms}
-    numbers += ["", f"Premature convergence: {100 * share[SMALL_POPULATION]:.0f}% of the population-100 runs, "
-                    f"{100 * share[STANDARD]:.0f}% of the population-500 runs."]
+    count = {name: sum(map(premature, runs)) for name, runs in arms}
+    share = {name: count[name] / len(runs) for name, runs in arms}
+    numbers += ["", f"Premature convergence: {rate_text(count[SMALL_POPULATION], len(arms[0][1]))} of the population-100 "
+                    f"runs, {rate_text(count[STANDARD], len(arms[1][1]))} of the population-500 runs."]
     more_common = share[SMALL_POPULATION] > share[STANDARD]
     small_solves = any(map(solved, study.runs(SMALL_POPULATION)))
     verdict = REPRODUCED if more_common and small_solves else PARTLY if more_common or small_solves else NOT

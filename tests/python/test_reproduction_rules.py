@@ -6,7 +6,7 @@ import pytest
 from conftest import SOURCE
 
 sys.path.insert(0, str(SOURCE / "experiments"))
-from reproduction.claims import NOT, PARTLY, REPRODUCED, count_verdict, fisher_exact_p  # noqa: E402
+from reproduction.claims import NOT, PARTLY, REPRODUCED, count_verdict, fisher_exact_p, rate_interval  # noqa: E402
 
 
 def test_fisher_matches_the_hypergeometric_tails():
@@ -23,6 +23,16 @@ def test_counts_are_judged_by_consistency_not_equality():
     assert count_verdict(5, 11, 11, 11)[0] == PARTLY
     assert count_verdict(0, 11, 11, 11)[0] == NOT
     assert count_verdict(0, 3, 2, 3) == (NOT, pytest.approx(0.4))  # consistent, but nothing succeeded
+
+
+def test_rate_intervals_are_the_exact_binomial_ones():
+    # Clopper-Pearson ends have closed forms at the edges: 0 of n tops out at 1 - (alpha/2)^(1/n).
+    assert rate_interval(0, 10) == (0.0, pytest.approx(1 - 0.025 ** (1 / 10), abs=1e-9))
+    assert rate_interval(10, 10) == (pytest.approx(0.025 ** (1 / 10), abs=1e-9), 1.0)
+    low, high = rate_interval(5, 11)  # tabulated: 0.1675 to 0.7662
+    assert low == pytest.approx(0.16749, abs=1e-4) and high == pytest.approx(0.76621, abs=1e-4)
+    low, high = rate_interval(1, 2)
+    assert low == pytest.approx(1 - high, abs=1e-9)  # symmetric about a half
 
 
 class StagesStudy:
