@@ -1,13 +1,17 @@
 """Section 3.2, Figs. 1-3: what evolved chemotactic agents do."""
 from collections import Counter
 
-from . import figures, measures
+from . import figures, measures, plan
 from .claims import Claim, Finding, PARTLY, REPRODUCED, NOT, counts_text, decide, number, table
 
 SECTION = "3 Chemotaxis"
 STANDARD = "chemotaxis_standard"
+# The conditions behind section 3.2's remarks on the evaluation are standard runs with one setting
+# changed (claims_evaluation.py); their agents are evolved chemotactic agents too, so the behavioural
+# claims count them, which takes those claims past 20 agents at paper scale.
+CONDITIONS = tuple(e.name for e in plan.EXPERIMENTS if e.config == "configs/chemotaxis.toml" and e.sets)
 BILATERAL = ("chemotaxis_standard", "chemotaxis_crossover", "chemotaxis_selection", "chemotaxis_random",
-             "chemotaxis_mutation_0.0002", "chemotaxis_mutation_0.008", "chemotaxis_mutation_0.08")
+             "chemotaxis_mutation_0.0002", "chemotaxis_mutation_0.008", "chemotaxis_mutation_0.08", *CONDITIONS)
 SINGLE = ("chemotaxis_single_sensor_5", "chemotaxis_single_sensor_6")
 NEAR_CLASSES = ("stop", "small circle", "orbit", "patrol")
 STARTS = 100

@@ -48,9 +48,10 @@ EXPERIMENTS = [
     Experiment("chemotaxis_mutation_0.0002", "configs/chemotaxis_mutation_0.0002.toml", "chemotaxis", {"quick": 1, "paper": 1}),
     Experiment("chemotaxis_mutation_0.008", "configs/chemotaxis_mutation_0.008.toml", "chemotaxis", {"quick": 1, "paper": 1}),
     Experiment("chemotaxis_mutation_0.08", "configs/chemotaxis_mutation_0.08.toml", "chemotaxis", {"quick": 1, "paper": 1}),
-    # Section 3.2: "a few experiments" with one chemical sensor, five- and six-neuron architectures.
-    Experiment("chemotaxis_single_sensor_5", "configs/chemotaxis_single_sensor_5.toml", "chemotaxis", {"quick": 1, "paper": 1}),
-    Experiment("chemotaxis_single_sensor_6", "configs/chemotaxis_single_sensor_6.toml", "chemotaxis", {"quick": 1, "paper": 1}),
+    # Section 3.2: "a few experiments" with one chemical sensor, five- and six-neuron architectures;
+    # ten runs of each at paper scale, so that the single-sensor claim rests on 20 agents.
+    Experiment("chemotaxis_single_sensor_5", "configs/chemotaxis_single_sensor_5.toml", "chemotaxis", {"quick": 1, "paper": 10}),
+    Experiment("chemotaxis_single_sensor_6", "configs/chemotaxis_single_sensor_6.toml", "chemotaxis", {"quick": 1, "paper": 10}),
     # Section 5.2: five leg controllers per sensor condition.
     Experiment("leg_reflexive", "configs/leg_reflexive.toml", "leg", {"quick": 2, "paper": 5}),
     Experiment("leg_cpg", "configs/leg_cpg.toml", "leg", {"quick": 2, "paper": 5}),
