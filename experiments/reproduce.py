@@ -23,6 +23,7 @@ from reproduction import plan  # noqa: E402
 from reproduction.claims import Finding  # noqa: E402
 from reproduction.claims_chemotaxis import CLAIMS as CHEMOTAXIS  # noqa: E402
 from reproduction.claims_evaluation import CLAIMS as EVALUATION  # noqa: E402
+from reproduction.claims_literal import CLAIMS as LITERAL  # noqa: E402
 from reproduction.claims_locomotion import CLAIMS as LOCOMOTION  # noqa: E402
 from reproduction.claims_search import CLAIMS as SEARCH  # noqa: E402
 from reproduction.report import render, write_atomically  # noqa: E402
@@ -30,7 +31,7 @@ from reproduction.runs import Evodyn, EvodynError, RunFolders, run_all  # noqa: 
 from reproduction.study import Study  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
-CLAIMS = CHEMOTAXIS + SEARCH + LOCOMOTION + EVALUATION
+CLAIMS = CHEMOTAXIS + SEARCH + LOCOMOTION + EVALUATION + LITERAL
 
 
 def arguments():

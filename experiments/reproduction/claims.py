@@ -21,6 +21,7 @@ class Claim:
     rule: str
     experiments: tuple
     measure: object  # Study -> Finding
+    twin_of: str | None = None  # the title of the claim this one judges again under another model
 
     def assess(self, study):
         missing = study.missing(*self.experiments)

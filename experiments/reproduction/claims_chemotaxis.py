@@ -63,9 +63,9 @@ def tropotaxis(study):
     return Finding(verdict, why + ".", numbers, ["fig1_tropotaxis.png"])
 
 
-def near_patch(study):
+def near_patch(study, experiments=BILATERAL, prefix=""):
     dominant, rows = {}, []
-    for r in agents(study, BILATERAL):
+    for r in agents(study, experiments):
         b = study.behavior(r, STARTS)
         if b["success_fraction"] < SUCCESSFUL_AGENT:
             continue
@@ -90,15 +90,16 @@ def near_patch(study):
         trial = paths(study, r, f"near-{cls.replace(' ', '_')}", starts=[t["start"]],
                       duration=2 * r.config["task.duration"])
         panels.append(figures.path_panel(f"{cls} ({r.name})", trial, half, patch, zoom=ZOOM))
-    figures.save(study.figure("fig2_near_patch.png"), panels, columns=2, width=760, row_height=380)
+    figure = f"{prefix}fig2_near_patch.png"
+    figures.save(study.figure(figure), panels, columns=2, width=760, row_height=380)
     verdict = REPRODUCED if len(seen) >= 3 else PARTLY if len(seen) == 2 else NOT
     why = f"{len(seen)} of the paper's four near-patch classes are some agent's usual behaviour"
-    return Finding(verdict, why + ".", numbers, ["fig2_near_patch.png"])
+    return Finding(verdict, why + ".", numbers, [figure])
 
 
-def klinotaxis(study):
+def klinotaxis(study, experiments=BILATERAL, prefix=""):
     rows, switching = [], []
-    for r in agents(study, BILATERAL):
+    for r in agents(study, experiments):
         b = study.behavior(r, STARTS)
         share = b["klinotaxis_to_tropotaxis"] / len(b["trials"])
         if share >= SWITCHING:
@@ -112,10 +113,11 @@ def klinotaxis(study):
                  if t["approach"]["far"]["class"] == "klinotaxis" and t["approach"]["near"]["class"] == "tropotaxis")
         half, patch = study.arena(r)
         trial = paths(study, r, "klinotaxis", starts=[t["start"]])
-        figures.save(study.figure("fig3_klinotaxis.png"),
+        figure = f"{prefix}fig3_klinotaxis.png"
+        figures.save(study.figure(figure),
                      [figures.path_panel(f"Fig. 3: {r.name}, klinotaxis then tropotaxis", trial, half, patch)],
                      width=520, row_height=520)
-        found = ["fig3_klinotaxis.png"]
+        found = [figure]
     verdict = REPRODUCED if len(switching) >= 2 else PARTLY if switching else NOT
     why = f"{len(switching)} agents switch from klinotaxis to tropotaxis on at least {SWITCHING:.0%} of their starts"
     return Finding(verdict, why + ".", numbers, found)

@@ -29,9 +29,9 @@ def curve_figure(study, experiment, name, title):
     return name
 
 
-def standard_plateaus(study):
+def standard_plateaus(study, standard=STANDARD, prefix=""):
     rows, plateau_ok, final_ok = [], [], []
-    for r in study.runs(STANDARD):
+    for r in study.runs(standard):
         means = measures.column(r.log, "mean")
         in_band = sum(PLATEAU_BAND[0] <= m <= PLATEAU_BAND[1] for m in means)
         final = sum(means[-5:]) / len(means[-5:])
@@ -40,7 +40,7 @@ def standard_plateaus(study):
         rows.append((r.name, number(means[0]), in_band, number(min(means)), number(final)))
     numbers = table(["run", "average, generation 0", "generations with average in 10,000-40,000",
                      "lowest average", "average, last 5 generations"], rows)
-    fig = curve_figure(study, STANDARD, "fig4_standard_ga.png", "Standard GA")
+    fig = curve_figure(study, standard, f"{prefix}fig4_standard_ga.png", "Standard GA")
     verdict = decide(all(plateau_ok) and all(final_ok), any(final_ok))
     why = {REPRODUCED: "every run lingers near 20,000 and ends with its average near 1,000",
            PARTLY: "some runs reach an average near 1,000, but not every run shows both plateaus",
@@ -48,8 +48,8 @@ def standard_plateaus(study):
     return Finding(verdict, why + ".", numbers, [fig])
 
 
-def standard_best(study):
-    runs = study.runs(STANDARD)
+def standard_best(study, standard=STANDARD, prefix=""):
+    runs = study.runs(standard)
     rescored = [r.result["rescored"] for r in runs]
     selected = [r.result["selected"] for r in runs]
     verdict = decide(all(v <= GOOD_BEST for v in rescored),
@@ -58,11 +58,11 @@ def standard_best(study):
            PARTLY: "the selected single draws reach about 100, but re-scored over fresh draws not every best does",
            NOT: "no run's best came near an error of 100"}[verdict]
     numbers = best_table(runs)
-    return Finding(verdict, why + ".", numbers, ["fig4_standard_ga.png"])
+    return Finding(verdict, why + ".", numbers, [f"{prefix}fig4_standard_ga.png"])
 
 
-def random_sampling(study):
-    runs = study.runs(RANDOM)
+def random_sampling(study, random=RANDOM, prefix=""):
+    runs = study.runs(random)
     averages = [sum(measures.column(r.log, "mean")) / len(r.log) for r in runs]
     at = [min(15_000, r.log[-1]["trials"]) for r in runs]
     best = [measures.value_at_trials(r.log, "best_ever", t) for r, t in zip(runs, at)]
@@ -72,7 +72,7 @@ def random_sampling(study):
     numbers = table(["run", "average over all groups", "samples", "best so far at that point"],
                     [(r.name, number(a), t, number(b)) for r, a, t, b in zip(runs, averages, at, best)])
     numbers += ["", "(The best so far is a single draw: the luckiest of many noisy evaluations.)"]
-    fig = curve_figure(study, RANDOM, "fig5_random_sampling.png", "Random sampling")
+    fig = curve_figure(study, random, f"{prefix}fig5_random_sampling.png", "Random sampling")
     why = {REPRODUCED: "the space's average error and random sampling's best both match",
            PARTLY: "one of the two numbers matches",
            NOT: "neither the average nor the best matches"}[verdict]

@@ -62,6 +62,11 @@ EXPERIMENTS = [
     Experiment("walker_mixed", "configs/walker_mixed.toml", "walker", {"quick": 1, "paper": 2}),
     Experiment("walker_modular", "configs/walker_modular.toml", "walker", {"quick": 1, "paper": 3},
                leg_controller_from="leg_reflexive"),
+    # The chemotaxis model as section 3.1 states it (claims_literal.py): the standard GA, ten runs so
+    # that its behavioural claims rest on more than a few agents, and random sampling.
+    Experiment("chemotaxis_literal", "configs/chemotaxis_literal.toml", "chemotaxis", {"quick": 3, "paper": 10}),
+    Experiment("chemotaxis_literal_random", "configs/chemotaxis_literal.toml", "chemotaxis", {"quick": 1, "paper": 1},
+               sets=("ga.mode=random",)),
     # Section 3.2's remarks on the evaluation, each a condition of the standard chemotaxis run.
     # Evaluation time: T of 50 and 200 beside the standard 100.
     Experiment("chemotaxis_duration_50", "configs/chemotaxis.toml", "chemotaxis", {"quick": 2, "paper": 3},

@@ -5,7 +5,7 @@ from collections import Counter
 from pathlib import Path
 
 from . import plan
-from .claims import NOT_RUN, number, table
+from .claims import NOT, NOT_RUN, PARTLY, REPRODUCED, number, table
 
 SCALE_TEXT = {
     "quick": "**Quick scale**: budgets far below the paper's (see the table), a smoke test of the whole "
@@ -56,6 +56,25 @@ def missing_lines(study):
     return lines or ["Every planned run finished."]
 
 
+VERDICT_RANK = {NOT: 0, PARTLY: 1, REPRODUCED: 2}
+
+
+def literal_lines(assessed):
+    """Where a claim judged again under the literal model fares better than under the chosen one."""
+    number_of = {c.title: (k + 1, f) for k, (c, f) in enumerate(assessed)}
+    pairs = [(number_of[c.twin_of], (k + 1, f)) for k, (c, f) in enumerate(assessed) if c.twin_of]
+    judged = [(chosen, literal) for chosen, literal in pairs
+              if chosen[1].verdict in VERDICT_RANK and literal[1].verdict in VERDICT_RANK]
+    if not judged:
+        return []
+    better = [f"claim {lk} ({lf.verdict}) against claim {ck} ({cf.verdict})" for (ck, cf), (lk, lf) in judged
+              if VERDICT_RANK[lf.verdict] > VERDICT_RANK[cf.verdict]]
+    text = ("**The literal chemotaxis model fares better than the chosen one** on " + "; ".join(better) + "."
+            if better else f"The literal chemotaxis model fares no better than the chosen one on any of the "
+                           f"{len(judged)} claims judged under both.")
+    return [text, ""]
+
+
 def render(study, assessed, commit, command, wall_seconds):
     scale = study.scale
     out = [f"# Reproduction of Beer & Gallagher (1992): {scale} scale", "",
@@ -66,6 +85,7 @@ def render(study, assessed, commit, command, wall_seconds):
            "*selected* one is the single noisy draw that made that genome the best of its population (it flatters "
            "itself); the *re-scored* one is that genome's mean over fresh draws (random neuron states and starts). "
            "Verdicts are computed from the numbers by the stated rules.", ""]
+    out += literal_lines(assessed)
     counts = Counter(f.verdict for _, f in assessed)
     out += ["## Summary", "", ", ".join(f"{v}: {n}" for v, n in counts.items()) + ".", ""]
     out += table(["#", "claim", "verdict"], [(k + 1, c.title, f.verdict) for k, (c, f) in enumerate(assessed)])

@@ -74,3 +74,22 @@ def test_hexapod_stages_count_runs_in_the_papers_order_and_set_aside_runs_withou
     assert hexapod_stages(StagesStudy({ordered: answers[ordered]})).verdict == REPRODUCED
     assert hexapod_stages(StagesStudy({pronk: answers[pronk]})).verdict == NOT
     assert hexapod_stages(StagesStudy({old: None})).verdict == NOT_RUN
+
+
+def test_the_report_says_where_the_literal_model_fares_better():
+    from reproduction.claims import Claim, Finding, NOT_RUN
+    from reproduction.report import literal_lines
+
+    def claim(title, twin_of=None):
+        return Claim(title, "s", "q", "r", (), None, twin_of)
+
+    assessed = [(claim("klinotaxis"), Finding(NOT, "")), (claim("plateaus"), Finding(PARTLY, "")),
+                (claim("random"), Finding(REPRODUCED, "")),
+                (claim("klinotaxis (literal)", "klinotaxis"), Finding(PARTLY, "")),
+                (claim("plateaus (literal)", "plateaus"), Finding(PARTLY, "")),
+                (claim("random (literal)", "random"), Finding(NOT_RUN, ""))]
+    [line, _] = literal_lines(assessed)
+    assert "claim 4 (partly) against claim 1 (not reproduced)" in line
+    assert "claim 5" not in line and "claim 6" not in line  # equal verdicts, and a twin not run
+    assessed[3] = (assessed[3][0], Finding(NOT, ""))
+    assert "fares no better" in literal_lines(assessed)[0] and "2 claims" in literal_lines(assessed)[0]
