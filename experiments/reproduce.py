@@ -22,6 +22,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from reproduction import plan  # noqa: E402
 from reproduction.claims import Finding  # noqa: E402
 from reproduction.claims_chemotaxis import CLAIMS as CHEMOTAXIS  # noqa: E402
+from reproduction.claims_clamp import CLAIMS as CLAMP  # noqa: E402
 from reproduction.claims_evaluation import CLAIMS as EVALUATION  # noqa: E402
 from reproduction.claims_literal import CLAIMS as LITERAL  # noqa: E402
 from reproduction.claims_locomotion import CLAIMS as LOCOMOTION  # noqa: E402
@@ -31,7 +32,7 @@ from reproduction.runs import Evodyn, EvodynError, RunFolders, run_all  # noqa: 
 from reproduction.study import Study  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
-CLAIMS = CHEMOTAXIS + SEARCH + LOCOMOTION + EVALUATION + LITERAL
+CLAIMS = CHEMOTAXIS + SEARCH + LOCOMOTION + CLAMP + EVALUATION + LITERAL
 
 
 def arguments():

@@ -65,6 +65,15 @@ class Study:
         return self.evodyn.json("analyze", "behavior", "--genome", run.genome, "--starts", starts, "--seed", 1)
 
     @functools.lru_cache(maxsize=None)
+    def clamp_sweep(self, run):
+        return self.evodyn.json("analyze", "clamp", "--genome", run.genome, "--sweep", "--seed", 1)
+
+    @functools.lru_cache(maxsize=None)
+    def clamp(self, run, left, right):
+        return self.evodyn.json("analyze", "clamp", "--genome", run.genome, "--left", left, "--right", right,
+                                "--seed", 1)["clamps"][0]
+
+    @functools.lru_cache(maxsize=None)
     def gait(self, run, seed, lesion=False):
         return measures.gait(self.evodyn, run.genome, seed=seed, lesion=lesion)
 
