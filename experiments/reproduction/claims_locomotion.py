@@ -15,6 +15,8 @@ ABOLISHED = 0.1          # lesioned step frequency at most this share of the int
 SEVERE = 0.5             # lesioned distance at most this share of the intact one
 STILL_WALKS = 0.5        # without sensors, at least this share of the distance with them
 ADEQUATE = 0.5           # modular distance at least this share of the from-scratch walkers'
+TRANSIENT_WALKS = 5      # walks from fresh starts per walker for its time to a steady tripod
+TRIPOD_TOLERANCE = 0.1   # cycles a swing onset may sit from its tripod phase (`evodyn analyze gait`'s default)
 FIG_START = -0.95        # Figs. 11-12: leg started at 95% of its full backward position
 # One stance stroke of the single leg: 2 L sin(range) for leg length 15 and range +-pi/6 (mjcf/leg.xml).
 STROKE = 2 * 15 * math.sin(math.pi / 6)
@@ -246,21 +248,39 @@ def mixed_walker(study):
     return Finding(verdict, why + ".", numbers, ["fig13_mixed_walker_gait.png"])
 
 
+def transient(study, run):
+    """The run's median, over TRANSIENT_WALKS walks from fresh starts, of the time before its tripod is
+    established; a walk that never establishes one counts as its whole length."""
+    length = run.config["task.duration"]
+    times = [measures.tripod_transient(t, TRIPOD_TOLERANCE) for t in study.walk_traces(run, TRANSIENT_WALKS)]
+    return statistics.median(length if t is None else t for t in times), sum(t is not None for t in times)
+
+
 def modular(study):
     scratch = study.runs(WALKERS["reflexive"])
     mods = study.runs(MODULAR)
     scratch_distance = statistics.fmean(walk(study, r)["distance"] for r in scratch)
     adequate = [walk(study, r)["distance"] >= ADEQUATE * scratch_distance for r in mods]
     worse = statistics.fmean(r.result["rescored"] for r in mods) > statistics.fmean(r.result["rescored"] for r in scratch)
-    verdict = REPRODUCED if all(adequate) and worse else PARTLY if all(adequate) or worse else NOT
+    transients = {r.name: transient(study, r) for r in scratch + mods}
+    median_of = lambda runs: statistics.median(transients[r.name][0] for r in runs)
+    longer = median_of(mods) > median_of(scratch)
+    holds = [all(adequate), worse, longer]
+    verdict = REPRODUCED if all(holds) else PARTLY if any(holds) else NOT
     numbers = best_table(scratch + mods) + [""] + table(WALK_HEADER, [walk_row(r.name, walk(study, r))
                                                                        for r in scratch + mods])
+    numbers += [""] + table(["walker", "trials", f"time to a steady tripod (median of {TRANSIENT_WALKS} walks)",
+                             "walks that establish one"],
+                            [(r.name, r.result["trials"], number(transients[r.name][0]),
+                              f"{transients[r.name][1]} of {TRANSIENT_WALKS}") for r in scratch + mods])
     numbers += ["", f"Adequate: at least {ADEQUATE:.0%} of the from-scratch reflexive walkers' mean distance "
                     f"({number(scratch_distance)}): {sum(adequate)} of {len(adequate)}; modular worse on mean "
-                    f"re-scored error: {worse}."]
-    why = {REPRODUCED: "modular controllers walk adequately but have a higher error than walkers evolved from scratch",
-           PARTLY: "only one of 'adequate' and 'not as good' holds",
-           NOT: "modular controllers are neither adequate nor worse than from-scratch ones"}[verdict]
+                    f"re-scored error: {worse}; median time to a steady tripod, modular {number(median_of(mods))} "
+                    f"against from scratch {number(median_of(scratch))}: longer {longer}."]
+    why = {REPRODUCED: "modular controllers walk adequately, but have a higher error and take longer to settle into the "
+                       "tripod than walkers evolved from scratch",
+           PARTLY: "only some of 'adequate', 'not as good' and 'longer transients' hold",
+           NOT: "modular controllers are neither adequate, nor worse, nor slower to settle than from-scratch ones"}[verdict]
     return Finding(verdict, why + ".", numbers, ["fig_walker_gaits.png"])
 
 
@@ -339,8 +359,15 @@ CLAIMS = [
           mixed_walker),
     Claim("Modular controllers are adequate but generally not as good as those evolved from scratch", SECTION,
           "Although adequate solutions were always found, their performance was generally not as good as those "
-          "locomotion controllers that were evolved from scratch.",
-          f"Adequate: at least {ADEQUATE:.0%} of the mean distance of the reflexive walkers evolved from scratch. "
-          "Reproduced if every modular walker is adequate and their mean re-scored error exceeds the from-scratch "
-          "walkers'; partly if one holds; otherwise not.", (MODULAR, WALKERS["reflexive"]), modular),
+          "locomotion controllers that were evolved from scratch. The modular locomotion controllers tended to have "
+          "longer transients before the tripod gait was established and were generally less efficient.",
+          f"Modular and from-scratch walkers evolve on the same trial budget (configs/walker_modular.toml and "
+          f"configs/walker_reflexive.toml: 100,000 trials; the legs' own evolution comes on top). Adequate: at least "
+          f"{ADEQUATE:.0%} of the mean distance of the reflexive walkers evolved from scratch. A walk's transient is "
+          f"the time to the first step cycle from which every cycle is a tripod (each swing onset within "
+          f"{TRIPOD_TOLERANCE} cycle of its group's phase), the whole walk if it never settles; a walker's is the "
+          f"median of {TRANSIENT_WALKS} walks from fresh starts. Reproduced if every modular walker is adequate, "
+          "their mean re-scored error exceeds the from-scratch walkers' and their median transient is longer; "
+          "partly if some hold; otherwise not. (Transients and equal budgets since issue 19, fixed before any run "
+          "with them.)", (MODULAR, WALKERS["reflexive"]), modular),
 ]

@@ -155,6 +155,49 @@ def walk_trace(evodyn, genome, out, start_fraction=None, lesion=False, duration=
     return {k: [float(r[k]) for r in rows] for k in rows[0]}
 
 
+def walk_traces(evodyn, genome, out, starts, seed=1):
+    """trace_<k>.csv of `evodyn replay --starts N` for a walker genome: one {column: [values]} per walk."""
+    evodyn("replay", "--genome", genome, "--out", out, "--starts", starts, "--seed", seed)
+    traces = []
+    for k in range(starts):
+        with open(Path(out) / f"trace_{k}.csv", newline="") as f:
+            rows = list(csv.DictReader(f))
+        traces.append({c: [float(r[c]) for r in rows] for c in rows[0]})
+    return traces
+
+
+TRIPOD_GROUPS = ({"L1", "R2", "L3"}, {"R1", "L2", "R3"})
+
+
+def tripod_transient(trace, tolerance):
+    """Time from the walk's start to the first step cycle (L1's swing onset to the next) from which
+    every cycle is a tripod: each leg's swing onset within `tolerance` of a cycle from its group's
+    phase (L1, R2, L3 at 0; R1, L2, R3 at 0.5). None when the walk never settles into one."""
+    time = trace["time"]
+    onsets = {}
+    for column, down in trace.items():
+        if column.startswith("foot_down_"):
+            onsets[column[len("foot_down_"):]] = [time[k] for k in range(1, len(down)) if down[k - 1] >= 0.5 > down[k]]
+    if set(onsets) != set().union(*TRIPOD_GROUPS) or len(onsets["L1"]) < 3:
+        return None
+    cycles = list(zip(onsets["L1"], onsets["L1"][1:]))
+
+    def is_tripod(begin, end):
+        for leg, times in onsets.items():
+            target = 0.0 if leg in TRIPOD_GROUPS[0] else 0.5
+            inside = [(t - begin) / (end - begin) for t in times if begin <= t < end]
+            if len(inside) != 1 or abs((inside[0] - target + 0.5) % 1.0 - 0.5) > tolerance:
+                return False
+        return True
+
+    settled = None
+    for begin, end in reversed(cycles):
+        if not is_tripod(begin, end):
+            break
+        settled = begin
+    return None if settled is None else settled - time[0]
+
+
 def mean_phase_spread(gait_json):
     spreads = [leg["phase_spread"] for leg in gait_json["legs"].values() if leg["phase_spread"] is not None]
     return statistics.fmean(spreads) if spreads else None

@@ -78,6 +78,10 @@ class Study:
         return measures.gait(self.evodyn, run.genome, seed=seed, lesion=lesion)
 
     @functools.lru_cache(maxsize=None)
+    def walk_traces(self, run, starts):
+        return measures.walk_traces(self.evodyn, run.genome, self.scratch(run, "walks"), starts)
+
+    @functools.lru_cache(maxsize=None)
     def stages(self, run, walks=3, analysed=50):
         """`evodyn analyze stages` on the run (about `analysed` generations, each best walked
         `walks` times), or None for a run saved before lineages were kept."""

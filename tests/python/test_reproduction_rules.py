@@ -93,3 +93,31 @@ def test_the_report_says_where_the_literal_model_fares_better():
     assert "claim 5" not in line and "claim 6" not in line  # equal verdicts, and a twin not run
     assessed[3] = (assessed[3][0], Finding(NOT, ""))
     assert "fares no better" in literal_lines(assessed)[0] and "2 claims" in literal_lines(assessed)[0]
+
+
+def synthetic_walk(phase_of, period=5.0, duration=60.0, dt=0.1):
+    """foot_down_<leg> columns of a walk whose legs swing for a fifth of each cycle at the phase
+    phase_of(leg, time) gives."""
+    from reproduction.measures import TRIPOD_GROUPS
+    legs = sorted(set().union(*TRIPOD_GROUPS))
+    time = [round(k * dt, 6) for k in range(int(duration / dt) + 1)]
+    trace = {"time": time}
+    for leg in legs:
+        trace[f"foot_down_{leg}"] = [0.0 if ((t / period - phase_of(leg, t)) % 1.0) < 0.2 else 1.0 for t in time]
+    return trace
+
+
+def test_the_tripod_transient_is_when_every_later_cycle_is_a_tripod():
+    from reproduction.measures import TRIPOD_GROUPS, tripod_transient
+    tripod = lambda leg, t: 0.0 if leg in TRIPOD_GROUPS[0] else 0.5
+    # A tripod from the start: settled at the first complete L1 cycle (its first swing onset, t = 5).
+    assert tripod_transient(synthetic_walk(tripod), 0.1) == pytest.approx(5.0, abs=0.11)
+    # In phase (a pronk) until t = 30, then a tripod: settled at the first L1 cycle after 30.
+    late = lambda leg, t: tripod(leg, t) if t >= 30 else 0.0
+    assert tripod_transient(synthetic_walk(late), 0.1) == pytest.approx(30.0, abs=0.11)
+    # A pronk never settles into a tripod.
+    assert tripod_transient(synthetic_walk(lambda leg, t: 0.0), 0.1) is None
+    # R2 a quarter cycle off its group: beyond a tolerance of 0.1, within one of 0.3.
+    off = lambda leg, t: 0.25 if leg == "R2" else tripod(leg, t)
+    assert tripod_transient(synthetic_walk(off), 0.1) is None
+    assert tripod_transient(synthetic_walk(off), 0.3) == pytest.approx(5.0, abs=0.11)
