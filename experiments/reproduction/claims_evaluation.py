@@ -128,7 +128,8 @@ def few_starts(study):
     verdict = REPRODUCED if general and pass_by else PARTLY if general or pass_by else NOT
     why = {REPRODUCED: "agents evaluated on fewer than three points solve the general problem clearly less often and pass by more",
            PARTLY: "only one of the two holds: fewer points solve less often, or pass by more",
-           NOT: "agents evaluated on fewer than three points do as well as on four"}[verdict]
+           NOT: "agents evaluated on fewer than three points neither solve the general problem clearly less often nor "
+                "pass by more than on four"}[verdict]
     return Finding(verdict, why + ".", numbers, ["evaluation_few_starts.png"])
 
 
@@ -154,7 +155,7 @@ def population_size(study):
     panel.lines.append(Line([-0.5, len(arms) - 0.5], [SOLVED, SOLVED], "", "#000000", 1.0))
     figures.save(study.figure("population_convergence.png"), [panel], width=480, row_height=380)
     if sizes[SMALL_POPULATION] == sizes[STANDARD]:
-        return Finding(NOT_RUN, f"both arms have population {sizes[STANDARD]} at this scale.", numbers,
+        return Finding(NOT_RUN, f"both arms have population {', '.join(map(str, sizes[STANDARD]))} at this scale.", numbers,
                        ["population_convergence.png"])
     count = {name: sum(map(premature, runs)) for name, runs in arms}
     share = {name: count[name] / len(runs) for name, runs in arms}
