@@ -6,7 +6,6 @@ from .claims import Claim, Finding, NOT, PARTLY, REPRODUCED, table
 from .claims_chemotaxis import BILATERAL, STANDARD, agents
 from .gnuplot import Line, Panel
 
-SECTION = "3 Chemotaxis: the network's modes"
 SMALL = 1e-3      # an intensity at most this is small (intermediate to large distances from the patch)
 LARGE = 0.1       # at least this is large (the sensors near saturation, inside the patch)
 ACTIVE = 0.9      # a motor is continuously active above this share of the window, silent below 1 - it
@@ -52,10 +51,10 @@ def regimes(sweep, close):
     apart = [c for c in cells if abs(decades(c)[0] - decades(c)[1]) >= 1.9999]
     saturated = [c for c in cells if min(c["intensity"]) >= LARGE * 0.9999 and c["intensity"][0] == c["intensity"][1]]
     oscillating = [c for c in small if mode_of(c) == MODES[0]]
-    biased = [c for c in oscillating if c["intensity"][0] != c["intensity"][1] and
-              (c["motor_left"]["active_fraction"] > c["motor_right"]["active_fraction"]) ==
+    unequal = [c for c in oscillating if c["intensity"][0] != c["intensity"][1]]
+    biased = [c for c in unequal if (c["motor_left"]["active_fraction"] > c["motor_right"]["active_fraction"]) ==
               (c["intensity"][1] > c["intensity"][0])]
-    return {"small": (small, oscillating), "biased": ([c for c in oscillating if c["intensity"][0] != c["intensity"][1]], biased),
+    return {"small": (small, oscillating), "biased": (unequal, biased),
             "apart": (apart, [c for c in apart if mode_of(c) == MODES[1]]),
             "saturated": (saturated, [c for c in saturated if mode_of(c) == MODES[2]]),
             "stopped": (saturated, [c for c in saturated if mode_of(c) == MODES[4]])}
