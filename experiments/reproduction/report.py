@@ -75,22 +75,44 @@ def literal_lines(assessed):
     return [text, ""]
 
 
+# docs/PERFORMANCE.md, "Evaluation across MPI ranks": a run as 2 ranks x 1 thread took 0.97x its time with
+# 2 threads (measured), and its model of many machines (not measured) gives 85% efficiency at 64 cores.
+MPI_SAME_CORES = 0.97
+MPI_MODEL_CORES, MPI_MODEL_EFFICIENCY = 64, 0.85
+
+
+def time_lines(runs):
+    """How long the evolutions take: their sum on this machine, and with the Open MPI evaluator."""
+    seconds = sum(r.result["seconds"] for r in runs)
+    threads = sorted({r.result.get("threads", 0) for r in runs})
+    modelled = seconds * (max(threads, default=1) or 1) / (MPI_MODEL_CORES * MPI_MODEL_EFFICIENCY)
+    return [f"**How long it takes**: the evolutions of the finished runs took {seconds / 3600:.1f} h of wall time, "
+            f"one run at a time with {', '.join(map(str, threads))} threads each (analysis and figures not "
+            f"included; a run that shared its cores with other jobs took longer than on an idle machine). With "
+            f"the Open MPI evaluator on the same cores (ranks x 1 thread) a run measured {MPI_SAME_CORES}x its "
+            f"threaded time, so about {seconds * MPI_SAME_CORES / 3600:.1f} h; over {MPI_MODEL_CORES} cores of "
+            f"several machines (`--launcher \"mpirun -n {MPI_MODEL_CORES} ...\"`) the model of docs/PERFORMANCE.md, "
+            f"not a measurement, puts it at about {modelled / 60:.0f} min.", ""]
+
+
 def render(study, assessed, commit, command, wall_seconds):
     scale = study.scale
     out = [f"# Reproduction of Beer & Gallagher (1992): {scale} scale", "",
            f"Written by `{command}` from evodyn commit {commit}; do not edit by hand, re-run the command.", "",
-           SCALE_TEXT[scale], "",
-           "Errors are the tasks' mean errors (lower is better): chemotaxis, the squared final distance to the patch "
-           "centre in px^2; locomotion, (max speed x duration - distance)^2. Every run reports two bests: the "
-           "*selected* one is the single noisy draw that made that genome the best of its population (it flatters "
-           "itself); the *re-scored* one is that genome's mean over fresh draws (random neuron states and starts). "
-           "Verdicts are computed from the numbers by the stated rules.", ""]
+           SCALE_TEXT[scale], ""]
+    runs = [r for e in plan.EXPERIMENTS for r in study.runs(e.name)]
+    out += time_lines(runs)
+    out += ["Errors are the tasks' mean errors (lower is better): chemotaxis, the squared final distance to the patch "
+            "centre in px^2; locomotion, (max speed x duration - distance)^2. Every run reports two bests: the "
+            "*selected* one is the single noisy draw that made that genome the best of its population (it flatters "
+            "itself); the *re-scored* one is that genome's mean over fresh draws (random neuron states and starts). "
+            "Verdicts are computed from the numbers by the stated rules.", ""]
     out += literal_lines(assessed)
     counts = Counter(f.verdict for _, f in assessed)
     out += ["## Summary", "", ", ".join(f"{v}: {n}" for v, n in counts.items()) + ".", ""]
     out += table(["#", "claim", "verdict"], [(k + 1, c.title, f.verdict) for k, (c, f) in enumerate(assessed)])
     out += ["", "## Budgets and runs", ""] + budget_lines(scale)
-    evolution_seconds = sum(r.result["seconds"] for e in plan.EXPERIMENTS for r in study.runs(e.name))
+    evolution_seconds = sum(r.result["seconds"] for r in runs)
     out += ["", f"Runs: seeds 1..n per experiment; run folders under experiments/runs/{scale}/. The runs' own "
                 f"times (below) sum to {evolution_seconds:.0f} s; this invocation took {wall_seconds:.0f} s of "
                 "wall time (runs reused from earlier invocations cost nothing in it).", ""]

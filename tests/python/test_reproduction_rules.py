@@ -121,3 +121,14 @@ def test_the_tripod_transient_is_when_every_later_cycle_is_a_tripod():
     off = lambda leg, t: 0.25 if leg == "R2" else tripod(leg, t)
     assert tripod_transient(synthetic_walk(off), 0.1) is None
     assert tripod_transient(synthetic_walk(off), 0.3) == pytest.approx(5.0, abs=0.11)
+
+
+def test_the_header_gives_the_evolutions_time_on_these_cores_and_across_mpi_ranks():
+    from types import SimpleNamespace
+    from reproduction.report import time_lines
+    runs = [SimpleNamespace(result={"seconds": 5400.0, "threads": 2}),
+            SimpleNamespace(result={"seconds": 1800.0, "threads": 2})]
+    [line, _] = time_lines(runs)
+    assert "took 2.0 h of wall time, one run at a time with 2 threads each" in line
+    assert "so about 1.9 h" in line                 # 0.97 x 7,200 s, measured for 2 ranks on 2 cores
+    assert "puts it at about 4 min" in line         # 7,200 s x 2 cores / (64 cores x 0.85), modelled
