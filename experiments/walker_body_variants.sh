@@ -30,6 +30,9 @@
 #   slide    the shipped body whose planted feet slide while it has fallen (task.fallen_stance =
 #            slide; added after uncoupled legs were seen to fall into phase): each leg turns under
 #            its own command through a fall instead of waiting, so a fall no longer resets phases
+#   slide16  slide on the spacing-16 body (added after slide's Appendix-budget tripods fell at every
+#            switch, where a lone tripod's triangle at the back of its stroke loses the centre of
+#            mass): the two causes found, each removed
 #
 #   SEEDS="1 2 3 4" VARIANTS="beer shipped swing spacing wide thrust decay sensor nodpe" CONFIG=configs/walker_quick.toml \
 #     OUT=experiments/runs/body_variants bash experiments/walker_body_variants.sh
@@ -51,7 +54,7 @@ body_options() {
     shipped | sensor | nodpe | slide) ;;
     beer) echo "--stance-force 0.05 --swing-acceleration 0.025 --swing-speed 0 --velocity-decay 0" ;;
     swing) echo "--swing-acceleration 0.025 --swing-speed 0" ;;
-    spacing) echo "--hip-spacing 16" ;;
+    spacing | slide16) echo "--hip-spacing 16" ;;
     wide) echo "--hip-spacing 22" ;;
     thrust) echo "--stance-force 2" ;;
     decay) echo "--velocity-decay 0.5" ;;
@@ -63,7 +66,7 @@ config_options() {
   case "$1" in
     sensor) echo "--set task.angle_input_scale=9.5493" ;;
     nodpe) echo "--set ga.dpe=false" ;;
-    slide) echo "--set task.fallen_stance=slide" ;;
+    slide | slide16) echo "--set task.fallen_stance=slide" ;;
   esac
 }
 
