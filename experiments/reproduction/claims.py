@@ -105,6 +105,10 @@ def count_lines(k, n, paper_k, paper_n, earlier_verdict):
                          f"{earlier_verdict}."]
 
 
+def yes_no(flag):
+    return "yes" if flag else "no"
+
+
 def number(value):
     if value is None:
         return "-"

@@ -5,7 +5,7 @@ import math
 import statistics
 
 from . import figures
-from .claims import Claim, Finding, NOT, NOT_RUN, PARTLY, REPRODUCED, number, rate_text, table
+from .claims import Claim, Finding, NOT, NOT_RUN, PARTLY, REPRODUCED, number, rate_text, table, yes_no
 from .claims_chemotaxis import STANDARD, paths
 from .claims_search import SOLVED
 from .gnuplot import Line
@@ -146,7 +146,7 @@ def population_size(study):
     arms = ((SMALL_POPULATION, study.runs(SMALL_POPULATION)), (STANDARD, study.runs(STANDARD)))
     sizes = {name: {r.config["ga.population_size"] for r in runs} for name, runs in arms}
     rows = [(name, r.name, r.config["ga.population_size"], r.result["generations"], r.result["stop_reason"],
-             number(r.result["rescored"]), "yes" if premature(r) else "no") for name, runs in arms for r in runs]
+             number(r.result["rescored"]), yes_no(premature(r))) for name, runs in arms for r in runs]
     numbers = table(["experiment", "run", "population", "generations", "stop", "best re-scored", "converged prematurely"],
                     rows)
     panel = figures.strip_panel(f"Best re-scored error per run (a solution below the line at {SOLVED:,})", "error (px²)",

@@ -3,7 +3,8 @@ import math
 import statistics
 
 from . import figures, measures
-from .claims import Claim, Finding, PARTLY, REPRODUCED, NOT, NOT_RUN, best_table, count_lines, count_rule, decide, number, table
+from .claims import (Claim, Finding, PARTLY, REPRODUCED, NOT, NOT_RUN, best_table, count_lines, count_rule, decide,
+                     number, rate_text, table, yes_no)
 
 SECTION = "5 Locomotion"
 LEGS = {"reflexive": "leg_reflexive", "CPG": "leg_cpg", "mixed": "leg_mixed"}
@@ -70,7 +71,7 @@ def stage_rows(study, runs, hexapod):
         ordered.append(found["in_order"])
         first = found["first"]
         rows.append((r.name, *["-" if first[label] is None else first[label] for label in labels],
-                     "yes" if found["in_order"] else "no"))
+                     yes_no(found["in_order"])))
     header = ["run", *[f"first generation: {label}" for label in labels], "in the paper's order"]
     return table(header, rows), ordered, without
 
@@ -240,11 +241,14 @@ def mixed_walker(study):
                  [figures.gait_panel(f"(A) {first.name} with sensors", with_sensors, since),
                   figures.gait_panel(f"(B) {first.name} without sensors", without, since)],
                  width=720, row_height=220)
-    numbers = table(WALK_HEADER, rows)
-    numbers += ["", "Per walker (higher frequency with sensors, smaller phase spread with sensors, still "
-                    f"{STILL_WALKS:.0%} of the distance without): " + "; ".join(str(h) for h in held) + "."]
-    verdict = decide(all(all(h) for h in held), any(sum(h) >= 2 for h in held))
-    why = f"{sum(all(h) for h in held)} of {len(held)} mixed walkers meet all three statements"
+    statements = [(r.name, *map(yes_no, h), yes_no(all(h))) for r, h in zip(study.runs(WALKERS["mixed"]), held)]
+    numbers = table(WALK_HEADER, rows) + [""]
+    numbers += table(["walker", "higher step frequency with sensors", "smaller phase spread with sensors",
+                      f"at least {STILL_WALKS:.0%} of the distance without", "all three"], statements)
+    meets, some = sum(all(h) for h in held), any(sum(h) >= 2 for h in held)
+    verdict = decide(2 * meets >= len(held) and meets > 0, some)
+    numbers += ["", f"The earlier rule (all three for every mixed walker) gives: {decide(meets == len(held), some)}."]
+    why = f"{rate_text(meets, len(held))} mixed walkers meet all three statements"
     return Finding(verdict, why + ".", numbers, ["fig13_mixed_walker_gait.png"])
 
 
@@ -355,7 +359,10 @@ CLAIMS = [
           "is still quite good.",
           "Three statements per mixed walker: higher step frequency with sensors; smaller mean phase spread (cleaner "
           f"phasing) with sensors; without sensors at least {STILL_WALKS:.0%} of the distance. Reproduced if all "
-          "hold for every mixed walker; partly if two hold for some; otherwise not.", (WALKERS["mixed"],),
+          "three hold for at least half of the mixed walkers (the paper's \"generally\"); partly if two hold for "
+          "some; otherwise not. (Rule since issue 19, on 20 walkers, fixed before walkers 3-20 ran and after walker "
+          "1's walks with and without sensors had been seen; the earlier rule, all three for every walker of the "
+          "paper's two, is reported beside it.)", (WALKERS["mixed"],),
           mixed_walker),
     Claim("Modular controllers are adequate but generally not as good as those evolved from scratch", SECTION,
           "Although adequate solutions were always found, their performance was generally not as good as those "

@@ -57,9 +57,10 @@ EXPERIMENTS = [
     Experiment("leg_cpg", "configs/leg_cpg.toml", "leg", {"quick": 2, "paper": 5}),
     Experiment("leg_mixed", "configs/leg_mixed.toml", "leg", {"quick": 2, "paper": 5}),
     # Section 5.3: 4 hexapods with sensors, 5 without, 2 mixed; the modular count is not given.
+    # The mixed walker's behavioural claim (Fig. 13) is judged on 20 of them, not the paper's 2.
     Experiment("walker_reflexive", "configs/walker_reflexive.toml", "walker", {"quick": 1, "paper": 4}),
     Experiment("walker_cpg", "configs/walker_cpg.toml", "walker", {"quick": 1, "paper": 5}),
-    Experiment("walker_mixed", "configs/walker_mixed.toml", "walker", {"quick": 1, "paper": 2}),
+    Experiment("walker_mixed", "configs/walker_mixed.toml", "walker", {"quick": 1, "paper": 20}),
     Experiment("walker_modular", "configs/walker_modular.toml", "walker", {"quick": 1, "paper": 3},
                leg_controller_from="leg_reflexive"),
     # The chemotaxis model as section 3.1 states it (claims_literal.py): the standard GA, ten runs so

@@ -132,3 +132,43 @@ def test_the_header_gives_the_evolutions_time_on_these_cores_and_across_mpi_rank
     assert "took 2.0 h of wall time, one run at a time with 2 threads each" in line
     assert "so about 1.9 h" in line                 # 0.97 x 7,200 s, measured for 2 ranks on 2 cores
     assert "puts it at about 4 min" in line         # 7,200 s x 2 cores / (64 cores x 0.85), modelled
+
+
+class MixedWalkerStudy:
+    """Mixed walkers whose walks with and without sensors are given as (distance, step frequency,
+    phase spread); every gait seed walks the same."""
+
+    def __init__(self, walks):
+        self.walks = walks
+
+    def runs(self, experiment):
+        return list(self.walks)
+
+    def gait(self, run, seed, lesion=False):
+        distance, frequency, spread = self.walks[run][lesion]
+        return {"distance": distance, "step_frequency": frequency, "tripod": None, "in_phase_deviation": None,
+                "tripod_tolerance": 0.1, "legs": {"L1": {"swing_onsets": 10, "phase_spread": spread}}}
+
+    def walk_trace(self, run, lesion=False):
+        return {"time": [0.0, 220.0]}
+
+    def figure(self, name):
+        return name
+
+
+def test_the_mixed_walker_claim_holds_when_half_the_walkers_meet_all_three_statements(monkeypatch):
+    from reproduction import claims_locomotion
+    monkeypatch.setattr(claims_locomotion.figures, "save", lambda *args, **kwargs: None)
+    monkeypatch.setattr(claims_locomotion.figures, "gait_panel", lambda *args, **kwargs: None)
+    good = ((300.0, 0.2, 0.05), (200.0, 0.1, 0.10))   # faster, cleaner, two thirds of the distance
+    slow_without = ((300.0, 0.2, 0.05), (100.0, 0.1, 0.10))   # a third of the distance without
+    shuffles_without = ((300.0, 0.2, 0.05), (50.0, 0.05, 0.20))
+    judged = lambda *walks: claims_locomotion.mixed_walker(MixedWalkerStudy({StagesRun("walker_mixed", f"w{k}"): w for k, w in enumerate(walks)}))
+
+    half = judged(good, slow_without)
+    assert half.verdict == REPRODUCED and half.why.startswith("1 of 2 (95% interval")
+    assert any("earlier rule" in line and PARTLY in line for line in half.numbers)
+    assert any(line.startswith("| w1 | yes | yes | no | no |") for line in half.numbers)
+    assert judged(good, slow_without, slow_without).verdict == PARTLY   # 1 of 3: fewer than half
+    assert judged(shuffles_without).verdict == PARTLY   # faster and cleaner, but hardly walks without
+    assert judged(((100.0, 0.1, 0.10), (100.0, 0.2, 0.05))).verdict == NOT   # only walks without
