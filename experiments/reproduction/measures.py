@@ -17,7 +17,8 @@ def read_result(folder):
     rescored = result["best"]["rescored"] or {}
     return {"selected": result["best"]["selected_fitness"], "rescored": rescored.get("mean"),
             "rescored_std": rescored.get("std"), "generations": result["generations"],
-            "trials": result["trials"], "seconds": result["seconds"], "stop_reason": result["stop_reason"]}
+            "trials": result["trials"], "seconds": result["seconds"], "threads": result["threads"],
+            "stop_reason": result["stop_reason"]}
 
 
 def run_config(folder):

@@ -84,11 +84,12 @@ MPI_MODEL_CORES, MPI_MODEL_EFFICIENCY = 64, 0.85
 def time_lines(runs):
     """How long the evolutions take: their sum on this machine, and with the Open MPI evaluator."""
     seconds = sum(r.result["seconds"] for r in runs)
-    threads = sorted({r.result.get("threads", 0) for r in runs})
-    modelled = seconds * (max(threads, default=1) or 1) / (MPI_MODEL_CORES * MPI_MODEL_EFFICIENCY)
+    workers = sorted({r.result["threads"] for r in runs})  # result.json's "threads" counts every rank's
+    core_seconds = sum(r.result["seconds"] * r.result["threads"] for r in runs)
+    modelled = core_seconds / (MPI_MODEL_CORES * MPI_MODEL_EFFICIENCY)
     return [f"**How long it takes**: the evolutions of the finished runs took {seconds / 3600:.1f} h of wall time, "
-            f"one run at a time with {', '.join(map(str, threads))} threads each (analysis and figures not "
-            f"included; a run that shared its cores with other jobs took longer than on an idle machine). With "
+            f"one run at a time, each on {' or '.join(map(str, workers))} workers (threads, or MPI ranks x threads; "
+            f"analysis and figures not included; a run that shared its cores with other jobs took longer than on an idle machine). With "
             f"the Open MPI evaluator on the same cores (ranks x 1 thread) a run measured {MPI_SAME_CORES}x its "
             f"threaded time, so about {seconds * MPI_SAME_CORES / 3600:.1f} h; over {MPI_MODEL_CORES} cores of "
             f"several machines (`--launcher \"mpirun -n {MPI_MODEL_CORES} ...\"`) the model of docs/PERFORMANCE.md, "

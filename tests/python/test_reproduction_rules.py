@@ -127,11 +127,20 @@ def test_the_header_gives_the_evolutions_time_on_these_cores_and_across_mpi_rank
     from types import SimpleNamespace
     from reproduction.report import time_lines
     runs = [SimpleNamespace(result={"seconds": 5400.0, "threads": 2}),
-            SimpleNamespace(result={"seconds": 1800.0, "threads": 2})]
+            SimpleNamespace(result={"seconds": 3600.0, "threads": 1})]
     [line, _] = time_lines(runs)
-    assert "took 2.0 h of wall time, one run at a time with 2 threads each" in line
-    assert "so about 1.9 h" in line                 # 0.97 x 7,200 s, measured for 2 ranks on 2 cores
-    assert "puts it at about 4 min" in line         # 7,200 s x 2 cores / (64 cores x 0.85), modelled
+    assert "took 2.5 h of wall time, one run at a time, each on 1 or 2 workers" in line
+    assert "so about 2.4 h" in line                 # 0.97 x 9,000 s, measured for 2 ranks on 2 cores
+    assert "puts it at about 4 min" in line         # 14,400 core seconds / (64 cores x 0.85), modelled
+
+
+def test_a_runs_result_keeps_its_thread_count(tmp_path):
+    import json
+    from reproduction.measures import read_result
+    (tmp_path / "result.json").write_text(json.dumps({
+        "best": {"selected_fitness": 3.0, "rescored": {"mean": 4.0, "std": 1.0}}, "generations": 97,
+        "trials": 48500, "seconds": 700.0, "threads": 2, "stop_reason": "trial budget spent"}))
+    assert read_result(tmp_path)["threads"] == 2
 
 
 class MixedWalkerStudy:
