@@ -45,6 +45,10 @@ def arguments():
                         "covers every finished run")
     p.add_argument("--jobs", type=int, default=1, help="evolution runs at a time (threads are shared among them)")
     p.add_argument("--evodyn", default="build/bin/evodyn", help="the evodyn binary")
+    p.add_argument("--out", type=Path, default=REPO, metavar="DIR",
+                   help="where the runs, figures and report go, laid out as in the repository "
+                        "(DIR/experiments/runs/<scale>, DIR/docs/figures/<scale>, DIR/docs/REPRODUCTION*.md); "
+                        "default: the repository")
     p.add_argument("--launcher", default="", metavar="COMMAND",
                    help="start each evolution and scoring as one MPI job, e.g. 'mpirun -n 8 --hostfile hosts' "
                         "(--jobs of them at a time; each rank uses the threads of one run)")
@@ -86,24 +90,28 @@ def main():
         evodyn = Evodyn(a.evodyn, REPO, shlex.split(a.launcher))
     except EvodynError as e:
         sys.exit(f"reproduce: {e}")
-    runs_repo_dir = f"experiments/runs/{a.scale}"
+    out = a.out.resolve()
+    # Relative to the repository (evodyn runs there) when the runs live in it, so that run configs
+    # name repository paths.
+    runs_dir = out / "experiments" / "runs" / a.scale
+    runs_repo_dir = str(runs_dir.relative_to(REPO)) if runs_dir.is_relative_to(REPO) else str(runs_dir)
     threads = max(1, (os.cpu_count() or 1) // a.jobs)
-    folders = RunFolders(evodyn, REPO / runs_repo_dir, threads)
+    folders = RunFolders(evodyn, runs_dir, threads)
     specs = plan.run_specs(a.scale, selected, runs_repo_dir)
     print(f"{len(specs)} runs at {a.scale} scale, {a.jobs} at a time with {threads} threads each", flush=True)
     failed = run_all(folders, specs, a.jobs, lambda line: print(line, flush=True))
 
-    figures_dir = REPO / "docs" / "figures" / a.scale
-    study = Study(evodyn, folders, a.scale, runs_repo_dir, figures_dir, REPO / runs_repo_dir / "analysis")
+    figures_dir = out / "docs" / "figures" / a.scale
+    study = Study(evodyn, folders, a.scale, runs_repo_dir, figures_dir, runs_dir / "analysis")
     print("claims:", flush=True)
     assessed = assess(CLAIMS, study)
     for stale in figures_dir.glob("*.png"):
         if stale.name not in study.figures:
             stale.unlink()
-    report = REPO / "docs" / ("REPRODUCTION.md" if a.scale == "paper" else f"REPRODUCTION-{a.scale}.md")
+    report = out / "docs" / ("REPRODUCTION.md" if a.scale == "paper" else f"REPRODUCTION-{a.scale}.md")
     command = f"python3 experiments/reproduce.py --scale {a.scale}"
     write_atomically(report, render(study, assessed, commit(), command, time.monotonic() - started))
-    print(f"report: {report.relative_to(REPO)}; {time.monotonic() - started:.0f} s", flush=True)
+    print(f"report: {report}; {time.monotonic() - started:.0f} s", flush=True)
     if failed:
         sys.exit(f"reproduce: {len(failed)} runs failed: {', '.join(failed)}")
 

@@ -21,6 +21,13 @@ if(EVODYN_BUILD_TESTS)
   set_tests_properties(python_bindings PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;EVODYN_BINARY=$<TARGET_FILE:evodyn>;EVODYN_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
     TIMEOUT 300)
+  # experiments/reproduce.py end to end at smoke scale: the report's claims, which a paper-scale run
+  # reaches only after hours.
+  add_test(NAME reproduction_smoke
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/reproduction)
+  set_tests_properties(reproduction_smoke PROPERTIES
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;EVODYN_BINARY=$<TARGET_FILE:evodyn>;EVODYN_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+    TIMEOUT 900)
   # examples/notebook.ipynb, executed headless as a user would run it; a failing cell fails the test.
   find_program(EVODYN_JUPYTER jupyter)
   if(EVODYN_JUPYTER)
