@@ -280,7 +280,11 @@ def modular(study):
     numbers += ["", f"Adequate: at least {ADEQUATE:.0%} of the from-scratch reflexive walkers' mean distance "
                     f"({number(scratch_distance)}): {sum(adequate)} of {len(adequate)}; modular worse on mean "
                     f"re-scored error: {worse}; median time to a steady tripod, modular {number(median_of(mods))} "
-                    f"against from scratch {number(median_of(scratch))}: longer {longer}."]
+                    f"against from scratch {number(median_of(scratch))}: longer {longer}. A walk that never settles "
+                    f"counts as its whole length; "
+                    + " and ".join(f"{sum(transients[r.name][1] > 0 for r in runs)} of {len(runs)} {group} walkers"
+                                   for group, runs in (("from-scratch", scratch), ("modular", mods)))
+                    + " settle in at least one walk."]
     why = {REPRODUCED: "modular controllers walk adequately, but have a higher error and take longer to settle into the "
                        "tripod than walkers evolved from scratch",
            PARTLY: "only some of 'adequate', 'not as good' and 'longer transients' hold",
