@@ -180,7 +180,8 @@ def mixed_leg(study):
                  width=720, row_height=260)
     held = sum(b and s for b, s in zip(both, slower))
     verdict, judged = count_lines(held, len(both), 5, 5, decide(held == len(both), any(both)))
-    why = f"{sum(both)} of {len(both)} mixed legs step both ways; {sum(slower)} go less far without the sensor"
+    why = (f"{sum(both)} of {len(both)} mixed legs step both ways; {sum(slower)} of {len(slower)} go less far "
+           "without the sensor")
     return Finding(verdict, why + ".", table(WALK_HEADER, rows) + judged, ["fig12_mixed_leg.png"])
 
 
