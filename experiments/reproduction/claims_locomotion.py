@@ -23,7 +23,11 @@ FIG_START = -0.95        # Figs. 11-12: leg started at 95% of its full backward 
 STROKE = 2 * 15 * math.sin(math.pi / 6)
 FIRST_STAGE = 2 * STROKE  # a push and a coast, no stepping
 FINAL_STAGE = 0.9        # within this share of the run's final distance
-STAGE_WALKS = 3          # walks per analysed generation's best (`evodyn analyze stages --walks`)
+STAGE_WALKS = 3          # walks per generation's best (`evodyn analyze stages --walks`)
+# What the first paper-scale look at the locomotion runs found (commit 0b6f920, before the stages were
+# analysed every generation and the plan had 20 mixed walkers): the rules state the change beside it.
+FIRST_LOOK = {"legs": "7 of 15 leg runs in order", "hexapods": "0 of 11 in order",
+              "tripods": "1 of 11 in a tripod, 4 pronking"}
 
 
 def walk(study, run, lesion=False):
@@ -106,8 +110,8 @@ def stages(study):
     runs = [r for e in LEGS.values() for r in study.runs(e)]
     numbers, ordered, without = stage_rows(study, runs, hexapod=False)
     earlier, earlier_ordered = error_band_stages(study)
-    numbers += ["", f"By behaviour: each analysed generation's best walked {STAGE_WALKS} times from fresh starts (`evodyn "
-                    "analyze stages`). The earlier rule (bands of the error curve, replaced in issue 19 before any "
+    numbers += ["", f"By behaviour: each generation's best walked {STAGE_WALKS} times from fresh starts (`evodyn "
+                    "analyze stages --every 1`). The earlier rule (bands of the error curve, replaced in issue 19 before any "
                     f"run with a lineage existed): {earlier}, {sum(earlier_ordered)} of {len(earlier_ordered)} in order."]
     return stages_finding(numbers, ordered, without, "leg")
 
@@ -299,12 +303,13 @@ CLAIMS = [
           "their foot, pushed the body as far forward as possible, and then stopped. Next, insects appeared that "
           "were capable of rhythmically lifting their leg and swinging it forward. However, these stepping "
           "movements were suboptimal ... In the final stage, the controllers were fine-tuned",
-          f"About 50 generations' best genomes per run (the lineage), each walked {STAGE_WALKS} times from fresh "
-          "starts (`evodyn analyze stages`), are put in a stage by what they do: push (fewer than 2 swing onsets "
-          "per leg), stepping, or fine-tuned (stepping, and at least 90% of the last analysed generation's "
-          "distance). Reproduced if every leg run (all three sensor conditions) first shows the three stages in "
-          "that order; partly if at least half do; otherwise not. (By behaviour since issue 19, fixed before any "
-          "run with a lineage existed; the earlier rule, bands of the error curve, is reported beside it.)",
+          f"Every generation's best genome (the lineage), each walked {STAGE_WALKS} times from fresh starts "
+          "(`evodyn analyze stages --every 1`), is put in a stage by what it does: push (fewer than 2 swing onsets "
+          "per leg), stepping, or fine-tuned (stepping, and at least 90% of the last generation's distance). "
+          "Reproduced if every leg run (all three sensor conditions) first shows the three stages in that order; "
+          "partly if at least half do; otherwise not. (By behaviour since issue 19, fixed before any run with a "
+          "lineage existed; the earlier rule, bands of the error curve, is reported beside it. Every generation "
+          f"since the first paper-scale look, which analysed about 50 per run and found {FIRST_LOOK['legs']}.)",
           tuple(LEGS.values()), stages),
     Claim("Hexapods pass through four evolutionary stages on the way to the tripod", SECTION,
           "In all 11 trials, the insects passed through four distinct evolutionary stages. In the first stage, "
@@ -313,12 +318,14 @@ CLAIMS = [
           "regular forward progress but fell often. In the third stage, insects utilizing statically stable gaits "
           "appeared, but their coordination was still suboptimal. In the fourth and final stage, the efficiency of "
           "locomotion slowly improved.",
-          f"Each from-scratch walker run's lineage as for the legs, {STAGE_WALKS} walks per analysed "
+          f"Each from-scratch walker run's lineage as for the legs, {STAGE_WALKS} walks per "
           "generation: push (fewer than 2 swing onsets per leg), falling (steps; at least half the walks fall), "
           "stable (most walks never fall; most are not stable tripods), tripod (most walks are stable tripods: "
           "the efficient gait the runs converge on, the paper's next claim); a pronk (most walks in phase) is off this path. Reproduced if every run first shows the four stages in "
           "that order; partly if at least half do; otherwise not. (New in issue 19, fixed before any run with a "
-          "lineage existed.)", tuple(WALKERS.values()), hexapod_stages),
+          "lineage existed. Every generation, and 20 mixed walkers, since the first paper-scale look, which "
+          f"analysed about 50 generations of each of the first 11 walkers and found {FIRST_LOOK['hexapods']}.)",
+          tuple(WALKERS.values()), hexapod_stages),
     Claim("Removing the sensor of a reflexive leg controller abolishes rhythmic stepping (Fig. 11A)", SECTION,
           "Under these conditions, we found that the controller generates only a single step; this lesion has "
           "abolished the circuit's ability to lift the leg rhythmically. Similar results were obtained with the "
@@ -350,8 +357,10 @@ CLAIMS = [
           "tripod gait.",
           f"A walker walks in a tripod if most of {len(GAIT_SEEDS)} random starts put every leg within 0.1 cycle "
           "of the best-fitting tripod pattern, counted over the walkers evolved from scratch (with, without and "
-          "mixed sensors). " + count_rule(11, 11, "reproduced if every such walker walks in a tripod; partly if at "
-                                                  "least half do; otherwise not."), tuple(WALKERS.values()), tripod),
+          "mixed sensors; 20 mixed since the first paper-scale look, which judged the first 11 walkers: "
+          f"{FIRST_LOOK['tripods']}). " + count_rule(11, 11, "reproduced if every such walker walks in a tripod; "
+                                                            "partly if at least half do; otherwise not."),
+          tuple(WALKERS.values()), tripod),
     Claim("Removing the sensors of a reflexive walker severely degrades it", SECTION,
           "removal of the sensors from a locomotion controller evolved with access to a sensory signal resulted in "
           "severe degradation of performance, and rhythmical stepping was often abolished.",

@@ -82,12 +82,11 @@ class Study:
         return measures.walk_traces(self.evodyn, run.genome, self.scratch(run, "walks"), starts)
 
     @functools.lru_cache(maxsize=None)
-    def stages(self, run, walks=3, analysed=50):
-        """`evodyn analyze stages` on the run (about `analysed` generations, each best walked
-        `walks` times), or None for a run saved before lineages were kept."""
-        every = max(1, len(run.log) // analysed)
+    def stages(self, run, walks=3):
+        """`evodyn analyze stages` on the run (every generation's best walked `walks` times), or
+        None for a run saved before lineages were kept."""
         try:
-            return self.evodyn.json("analyze", "stages", "--run", run.folder, "--walks", walks, "--every", every)
+            return self.evodyn.json("analyze", "stages", "--run", run.folder, "--walks", walks, "--every", 1)
         except EvodynError as e:
             if "no lineage" in str(e):
                 return None
