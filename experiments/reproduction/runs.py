@@ -117,11 +117,40 @@ class RunFolders:
         self.evodyn("evolve", *self.options(spec), "--out", folder, "--threads", self.threads, "--quiet", log=log)
         return "started"
 
+    def seconds(self, spec):
+        """The evolution's own time (result.json) of a finished run."""
+        return json.loads((self.folder(spec) / "result.json").read_text())["seconds"]
+
+
+def time_left(pending, finished, jobs):
+    """Seconds the pending runs should take, `jobs` at a time: each as long as the mean of the finished
+    runs ((experiment, seconds) pairs) of its experiment, or of its family (chemotaxis, leg, walker)
+    before one has finished; None while some family has no finished run."""
+    def mean(values):
+        return sum(values) / len(values) if values else None
+
+    total = 0.0
+    for spec in pending:
+        same = [t for e, t in finished if e == spec.experiment]
+        kin = [t for e, t in finished if e.family == spec.experiment.family]
+        estimate = mean(same) if same else mean(kin)
+        if estimate is None:
+            return None
+        total += estimate
+    return total / jobs
+
+
+def left_text(seconds):
+    if not seconds:  # unknown, or nothing left
+        return ""
+    return f"; about {seconds / 3600:.1f} h of runs left" if seconds >= 3600 else f"; about {seconds / 60:.0f} min of runs left"
+
 
 def run_all(folders, specs, jobs, say):
     """Runs the specs, `jobs` at a time; a run that needs another run's result waits for it."""
     needs = {s.name: {d.name for d in specs if s.experiment.leg_controller_from == d.experiment.name} for s in specs}
     done, failed, pending = set(), {}, list(specs)
+    finished_seconds = []  # (experiment, its evolution's seconds) per finished run: what is left
     total, counter = len(specs), 0
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
         running = {}
@@ -145,7 +174,9 @@ def run_all(folders, specs, jobs, say):
                 try:
                     what, seconds = future.result()
                     done.add(spec.name)
-                    say(f"[{counter}/{total}] {spec.name}: {what} ({seconds:.0f} s)")
+                    finished_seconds.append((spec.experiment, folders.seconds(spec)))
+                    left = left_text(time_left(pending + list(running.values()), finished_seconds, jobs))
+                    say(f"[{counter}/{total}] {spec.name}: {what} ({seconds:.0f} s){left}")
                 except EvodynError as e:
                     failed[spec.name] = str(e)
                     say(f"[{counter}/{total}] {spec.name}: FAILED: {e}")

@@ -181,3 +181,20 @@ def test_the_mixed_walker_claim_holds_when_half_the_walkers_meet_all_three_state
     assert judged(good, slow_without, slow_without).verdict == PARTLY   # 1 of 3: fewer than half
     assert judged(shuffles_without).verdict == PARTLY   # faster and cleaner, but hardly walks without
     assert judged(((100.0, 0.1, 0.10), (100.0, 0.2, 0.05))).verdict == NOT   # only walks without
+
+
+def test_the_time_left_is_the_mean_of_finished_runs_of_the_same_experiment_or_family():
+    from reproduction.plan import Experiment, RunSpec
+    from reproduction.runs import left_text, time_left
+    standard = Experiment("standard", "c.toml", "chemotaxis", {"paper": 3})
+    crossover = Experiment("crossover", "c.toml", "chemotaxis", {"paper": 3})
+    walker = Experiment("walker", "w.toml", "walker", {"paper": 3})
+    finished = [(standard, 600.0), (standard, 1000.0), (crossover, 200.0)]
+    pending = [RunSpec(standard, 3), RunSpec(crossover, 2)]
+    assert time_left(pending, finished, jobs=1) == 800.0 + 200.0
+    assert time_left(pending, finished, jobs=2) == 500.0
+    assert time_left([RunSpec(Experiment("random", "c.toml", "chemotaxis", {}), 1)], finished, 1) == 600.0
+    assert time_left([RunSpec(walker, 1)], finished, 1) is None   # no walker has finished yet
+    assert left_text(None) == "" and left_text(time_left([], finished, 1)) == ""
+    assert left_text(1000.0) == "; about 17 min of runs left"
+    assert left_text(9000.0) == "; about 2.5 h of runs left"
