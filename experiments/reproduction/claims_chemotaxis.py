@@ -2,7 +2,7 @@
 from collections import Counter
 
 from . import figures, measures, plan
-from .claims import Claim, Finding, PARTLY, REPRODUCED, NOT, counts_text, decide, number, table
+from .claims import Claim, Finding, PARTLY, REPRODUCED, NOT, counts_text, decide, number, rate_text, table
 
 SECTION = "3 Chemotaxis"
 STANDARD = "chemotaxis_standard"
@@ -57,9 +57,9 @@ def tropotaxis(study):
                  [figures.path_panel(f"Fig. 1: {best.name} from {PATH_STARTS} random starts", trials, half, patch)],
                  width=520, row_height=520)
     verdict = decide(all(finds) and all(tropo), any(finds))
-    why = {REPRODUCED: f"every standard agent finds the patch from at least {FINDS:.0%} of random starts, mostly by tropotaxis",
-           PARTLY: "some agents find the patch from most starts, but not every agent does so by tropotaxis",
-           NOT: f"no standard agent finds the patch from {FINDS:.0%} of random starts"}[verdict]
+    both = sum(f and t for f, t in zip(finds, tropo))
+    why = (f"{rate_text(sum(finds), len(finds))} standard agents find the patch from at least {FINDS:.0%} of "
+           f"random starts; {both} of them approach it mostly by tropotaxis")
     return Finding(verdict, why + ".", numbers, ["fig1_tropotaxis.png"])
 
 
@@ -93,7 +93,8 @@ def near_patch(study, experiments=BILATERAL, prefix=""):
     figure = f"{prefix}fig2_near_patch.png"
     figures.save(study.figure(figure), panels, columns=2, width=760, row_height=380)
     verdict = REPRODUCED if len(seen) >= 3 else PARTLY if len(seen) == 2 else NOT
-    why = f"{len(seen)} of the paper's four near-patch classes are some agent's usual behaviour"
+    why = (f"{len(seen)} of the paper's four near-patch classes are the usual behaviour of some of the "
+           f"{len(dominant)} agents that find the patch")
     return Finding(verdict, why + ".", numbers, [figure])
 
 
@@ -119,7 +120,8 @@ def klinotaxis(study, experiments=BILATERAL, prefix=""):
                      width=520, row_height=520)
         found = [figure]
     verdict = REPRODUCED if len(switching) >= 2 else PARTLY if switching else NOT
-    why = f"{len(switching)} agents switch from klinotaxis to tropotaxis on at least {SWITCHING:.0%} of their starts"
+    why = (f"{rate_text(len(switching), len(rows))} agents switch from klinotaxis to tropotaxis on at least "
+           f"{SWITCHING:.0%} of their starts")
     return Finding(verdict, why + ".", numbers, found)
 
 
@@ -146,9 +148,10 @@ def single_sensor(study):
                     rows)
     figures.save(study.figure("fig_single_sensor.png"), panels, columns=2, width=760, row_height=380)
     verdict = decide(all(loops_all) and all(effective_all), any(loops_all))
-    why = {REPRODUCED: "every single-sensor agent loops with a radius that shrinks near the patch and finds it",
-           PARTLY: "some agents loop with shrinking radius, but not all, or they do not find the patch reliably",
-           NOT: "no single-sensor agent loops with a shrinking radius"}[verdict]
+    held = sum(loops and finds for loops, finds in zip(loops_all, effective_all))
+    why = (f"{rate_text(sum(loops_all), len(loops_all))} single-sensor agents loop with a radius that shrinks near "
+           f"the patch on half their paths or more; {held} of them also find the patch from at least "
+           f"{SUCCESSFUL_AGENT:.0%} of starts")
     return Finding(verdict, why + ".", numbers, ["fig_single_sensor.png"])
 
 

@@ -101,6 +101,7 @@ def clamped_modes(study):
                        "differ widely and runs straight when both are large",
            PARTLY: "some agent shows two of the three modes, none all three",
            NOT: "no agent shows more than one of the three modes"}[verdict]
+    why += f" ({sum(full)} and {sum(two)} of {len(full)} agents show all three and at least two)"
     return Finding(verdict, why + ".", numbers, ["fig3_clamped_modes.png"])
 
 

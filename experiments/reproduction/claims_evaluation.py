@@ -57,6 +57,8 @@ def evaluation_time(study):
     why = {REPRODUCED: "agents evolved on shorter evaluations approach the patch faster, at every step of T",
            PARTLY: "agents evolved on the shortest evaluation are faster than on the longest, but not in order",
            NOT: "shorter evaluations did not evolve faster agents"}[verdict]
+    why += (f": median approach speeds {', '.join(number(medians[d]) for _, d in DURATIONS)} at T = "
+            f"{', '.join(str(d) for _, d in DURATIONS)} ({', '.join(str(len(v)) for _, v in groups)} agents)")
     return Finding(verdict, why + ".", numbers, ["evaluation_time_speed.png"])
 
 
@@ -88,6 +90,8 @@ def far_starts(study):
     why = {REPRODUCED: "agents evaluated from far starts find the patch from weak-signal starts clearly more often",
            PARTLY: "agents evaluated from far starts find it from weak-signal starts more often, but not clearly",
            NOT: "agents evaluated from near starts are as sensitive to weak signals, or more"}[verdict]
+    why += (f": medians {100 * shares[FAR]:.0f}% against {100 * shares[NEAR]:.0f}% of the far starts "
+            f"({len(study.runs(FAR))} and {len(study.runs(NEAR))} agents)")
     return Finding(verdict, why + ".", numbers, ["evaluation_far_starts.png"])
 
 
@@ -130,6 +134,9 @@ def few_starts(study):
            PARTLY: "only one of the two holds: fewer points solve less often, or pass by more",
            NOT: "agents evaluated on fewer than three points neither solve the general problem clearly less often nor "
                 "pass by more than on four"}[verdict]
+    why += (f": medians {percent(few_solve)} against {percent(enough_solve)} of random starts found, "
+            f"{percent(few_pass)} against {percent(enough_pass)} of arrivals gone by 2T "
+            f"({sum(len(solve[n]) for n in FEW)} and {len(solve[ENOUGH])} agents)")
     return Finding(verdict, why + ".", numbers, ["evaluation_few_starts.png"])
 
 
@@ -167,6 +174,8 @@ def population_size(study):
     why = {REPRODUCED: "population 100 converges prematurely more often than 500, and some population-100 run solves the task",
            PARTLY: "only one holds: population 100 converges prematurely more often, or some population-100 run solves it",
            NOT: "population 100 neither converges prematurely more often nor solves the task"}[verdict]
+    why += (f": premature in {rate_text(count[SMALL_POPULATION], len(arms[0][1]))} runs at population 100, "
+            f"{rate_text(count[STANDARD], len(arms[1][1]))} at 500")
     return Finding(verdict, why + ".", numbers, ["population_convergence.png"])
 
 

@@ -4,7 +4,7 @@ import statistics
 
 from . import figures, measures
 from .claims import (Claim, Finding, PARTLY, REPRODUCED, NOT, NOT_RUN, best_table, count_lines, count_rule, decide,
-                     number, rate_text, table, yes_no)
+                     number, rate_text, spread_text, table, yes_no)
 
 SECTION = "5 Locomotion"
 LEGS = {"reflexive": "leg_reflexive", "CPG": "leg_cpg", "mixed": "leg_mixed"}
@@ -141,7 +141,7 @@ def reflexive_lesion(study):
                                              [("without sensor", study.walk_trace(cpg[0], False, FIG_START))]))
     figures.save(study.figure("fig11_leg_controllers.png"), panels, width=720, row_height=260)
     verdict = decide(all(held), any(held))
-    why = f"the lesion abolishes rhythmic stepping in {sum(held)} of {len(held)} reflexive legs"
+    why = f"the lesion abolishes rhythmic stepping in {rate_text(sum(held), len(held))} reflexive legs"
     return Finding(verdict, why + ".", numbers, ["fig11_leg_controllers.png"])
 
 
@@ -163,9 +163,9 @@ def cpg_worse(study):
     c_err = [r.result["rescored"] for r in cpg]
     verdict = decide(min(c_err) > max(r_err), statistics.fmean(c_err) > statistics.fmean(r_err))
     numbers = best_table(reflexive + cpg)
-    why = {REPRODUCED: "every CPG's re-scored error exceeds every reflexive controller's",
-           PARTLY: "CPGs are worse on average, but not consistently",
-           NOT: "CPGs are not worse than reflexive controllers on average"}[verdict]
+    above = sum(c > max(r_err) for c in c_err)
+    why = (f"re-scored errors: CPGs {spread_text(c_err)}, reflexive {spread_text(r_err)} ({len(c_err)} and "
+           f"{len(r_err)} runs); {above} of {len(c_err)} CPGs are worse than every reflexive controller")
     return Finding(verdict, why + ".", numbers, [])
 
 
@@ -226,7 +226,8 @@ def reflexive_walker_lesion(study):
         rows += [walk_row(f"{r.name} intact", intact), walk_row(f"{r.name} sensors removed", lesioned)]
     valid = [x for x in ratios if x is not None]
     verdict = decide(all(severe), any(severe) or (valid and statistics.fmean(valid) <= SEVERE))
-    why = f"removing the sensors leaves {', '.join(f'{100 * x:.0f}%' for x in valid)} of the distance"
+    why = (f"removing the sensors leaves {', '.join(f'{100 * x:.0f}%' for x in valid)} of the distance; "
+           f"{rate_text(sum(severe), len(severe))} reflexive walkers keep at most {SEVERE:.0%}")
     return Finding(verdict, why + ".", table(WALK_HEADER, rows), [])
 
 

@@ -1,6 +1,7 @@
 """Section 4, Figs. 4-8: the GA search against random sampling and single operators."""
 from . import figures, measures
-from .claims import Claim, Finding, PARTLY, REPRODUCED, NOT, best_table, count_lines, count_rule, decide, number, table
+from .claims import (Claim, Finding, PARTLY, REPRODUCED, NOT, best_table, count_lines, count_rule, decide, number,
+                     rate_text, spread_text, table)
 
 SECTION = "4 An examination of the GA search"
 STANDARD, RANDOM, SELECTION, CROSSOVER = ("chemotaxis_standard", "chemotaxis_random", "chemotaxis_selection",
@@ -42,9 +43,8 @@ def standard_plateaus(study, standard=STANDARD, prefix=""):
                      "lowest average", "average, last 5 generations"], rows)
     fig = curve_figure(study, standard, f"{prefix}fig4_standard_ga.png", "Standard GA")
     verdict = decide(all(plateau_ok) and all(final_ok), any(final_ok))
-    why = {REPRODUCED: "every run lingers near 20,000 and ends with its average near 1,000",
-           PARTLY: "some runs reach an average near 1,000, but not every run shows both plateaus",
-           NOT: "no run's population average came down to about 1,000"}[verdict]
+    why = (f"{rate_text(sum(plateau_ok), len(rows))} runs linger near 20,000 for {PLATEAU_GENERATIONS} generations "
+           f"or more; {sum(final_ok)} of {len(rows)} end with their average near 1,000")
     return Finding(verdict, why + ".", numbers, [fig])
 
 
@@ -54,9 +54,9 @@ def standard_best(study, standard=STANDARD, prefix=""):
     selected = [r.result["selected"] for r in runs]
     verdict = decide(all(v <= GOOD_BEST for v in rescored),
                      all(v <= GOOD_BEST for v in selected) or any(v <= GOOD_BEST for v in rescored))
-    why = {REPRODUCED: "every run's best stays within about 12 px on fresh draws too",
-           PARTLY: "the selected single draws reach about 100, but re-scored over fresh draws not every best does",
-           NOT: "no run's best came near an error of 100"}[verdict]
+    why = (f"{rate_text(sum(v <= GOOD_BEST for v in rescored), len(runs))} runs' bests are at most {GOOD_BEST} "
+           f"re-scored over fresh draws ({spread_text(rescored)}), {sum(v <= GOOD_BEST for v in selected)} of "
+           f"{len(runs)} as the selected single draws")
     numbers = best_table(runs)
     return Finding(verdict, why + ".", numbers, [f"{prefix}fig4_standard_ga.png"])
 
@@ -76,6 +76,8 @@ def random_sampling(study, random=RANDOM, prefix=""):
     why = {REPRODUCED: "the space's average error and random sampling's best both match",
            PARTLY: "one of the two numbers matches",
            NOT: "neither the average nor the best matches"}[verdict]
+    why += (f": average {spread_text(averages)}, best {spread_text(best)} after {spread_text(at)} samples "
+            f"({len(runs)} run{'s' if len(runs) != 1 else ''})")
     return Finding(verdict, why + ".", numbers, [fig])
 
 
@@ -92,9 +94,8 @@ def ga_beats_random(study):
     numbers = table(["standard GA run", "best (selected)", "random's selected / GA's", "best re-scored",
                      "random's re-scored / GA's"], rows)
     numbers += ["", f"Random sampling's best: selected {number(random_selected)}, re-scored {number(random_rescored)}."]
-    why = {REPRODUCED: "every GA run's re-scored best is at least ten times better than random sampling's",
-           PARTLY: "the factor of ten holds for the selected draws or for some runs only",
-           NOT: "the GA's bests are less than ten times better than random sampling's"}[verdict]
+    why = (f"{rate_text(sum(rescored_ok), len(ga))} GA runs' re-scored bests are at least ten times better than "
+           f"random sampling's, {sum(selected_ok)} of {len(ga)} as the selected single draws")
     return Finding(verdict, why + ".", numbers, ["fig4_standard_ga.png", "fig5_random_sampling.png"])
 
 
