@@ -143,7 +143,8 @@ def time_left(pending, finished, jobs):
 def left_text(seconds):
     if not seconds:  # unknown, or nothing left
         return ""
-    return f"; about {seconds / 3600:.1f} h of runs left" if seconds >= 3600 else f"; about {seconds / 60:.0f} min of runs left"
+    amount = f"{seconds / 3600:.1f} h" if seconds >= 3600 else f"{seconds / 60:.0f} min"
+    return f"; about {amount} of runs left"
 
 
 def run_all(folders, specs, jobs, say):
