@@ -101,6 +101,30 @@ TEST_P(OneStopSignal, StopsWithOneLineAndTheShellsExitStatusAndResumesIdenticall
 INSTANTIATE_TEST_SUITE_P(SigintAndSigterm, OneStopSignal, ::testing::Values(SIGINT, SIGTERM),
                          [](const auto& info) { return info.param == SIGINT ? "SIGINT" : "SIGTERM"; });
 
+TEST_F(StopSignals, AStopInsideGenerationZeroSaysSoAndResumesIdentically) {
+  // Generation 0 of 500 genomes takes about a second: the signal lands inside it.
+  auto args = [&](const fs::path& out) {
+    std::vector<std::string> a = start_args(out);
+    a.insert(a.begin() + 3, {"--set", "ga.population_size=500", "--set", "ga.total_trials=1000", "--set",
+                             "task.duration=50"});
+    return a;
+  };
+  const fs::path dir = root_ / "stopped";
+  const int status = interrupt(args(dir), [&] { return fs::exists(dir / "checkpoint.json"); }, {SIGTERM});
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  const std::string err = evodyn::read_file(root_ / "stderr");
+  EXPECT_NE(err.find("evodyn: stopped by SIGTERM before generation 0 finished; continue with:"), std::string::npos)
+      << err;
+  EXPECT_EQ(generations_checkpointed(dir), 0u);
+  expect_whole_files(dir);
+
+  ASSERT_EQ(run(args(root_ / "whole")).status, 0);
+  const CliOutcome resumed = run({"evolve", "--resume", dir.string(), "--quiet"});
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  evodyn::testing::expect_same_results(root_ / "whole", dir);
+}
+
 TEST_F(StopSignals, ASecondSigintStopsAtOnceWithoutATornFile) {
   const fs::path dir = root_ / "stopped";
   const int status = interrupt(dir, {SIGINT, SIGINT});

@@ -231,7 +231,8 @@ class EvolutionRun {
     s.generations = static_cast<std::int64_t>(generations);
     s.trials = generations == 0 ? 0 : history_[generations - 1].stats.trials;
     s.seconds = elapsed();
-    s.selected_error = ga_.best_ever().error;
+    // A session stopped inside generation 0 has evaluated no genome to speak of.
+    if (generations > 0) s.selected_error = ga_.best_ever().error;
     return s;
   }
 
