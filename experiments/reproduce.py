@@ -11,6 +11,7 @@ import argparse
 import fnmatch
 import os
 import shlex
+import signal
 import subprocess
 import sys
 import time
@@ -90,6 +91,13 @@ def main():
         evodyn = Evodyn(a.evodyn, REPO, shlex.split(a.launcher))
     except EvodynError as e:
         sys.exit(f"reproduce: {e}")
+
+    def stop(signal_number, frame):
+        evodyn.stop(signal_number)
+        sys.exit(f"reproduce: stopped by signal {signal_number}; the same command resumes the runs from "
+                 "their checkpoints")
+    for signal_number in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(signal_number, stop)
     out = a.out.resolve()
     # Relative to the repository (evodyn runs there) when the runs live in it, so that run configs
     # name repository paths.

@@ -4,6 +4,7 @@ import json
 import os
 import shutil
 import subprocess
+import threading
 import time
 from pathlib import Path
 
@@ -23,19 +24,39 @@ class Evodyn:
         self.binary = str(Path(binary).resolve())
         self.repo = Path(repo)
         self.launcher = list(launcher)
+        self._running = set()  # the evodyn processes now running, for stop()
+        self._lock = threading.Lock()
         if not os.access(self.binary, os.X_OK):
             raise EvodynError(f"--evodyn {binary}: not an executable (build it with cmake --build)")
 
     def __call__(self, *args, log=None):
         launcher = self.launcher if args and args[0] in self.DISTRIBUTED else []
         command = [*launcher, self.binary, *map(str, args)]
-        done = subprocess.run(command, cwd=self.repo, capture_output=True, text=True)
+        # Its own session: a stop signal for the whole group (Ctrl-C, a batch system's kill) reaches
+        # evodyn once, through stop(), not twice, which evodyn takes as "stop now".
+        with subprocess.Popen(command, cwd=self.repo, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              text=True, start_new_session=True) as process:
+            with self._lock:
+                self._running.add(process)
+            try:
+                stdout, stderr = process.communicate()
+            finally:
+                with self._lock:
+                    self._running.discard(process)
         if log is not None:
-            Path(log).write_text(done.stdout + done.stderr)
-        if done.returncode != 0:
-            last = (done.stderr.strip() or done.stdout.strip()).splitlines()
-            raise EvodynError(f"evodyn {' '.join(map(str, args[:2]))} failed: {last[-1] if last else done.returncode}")
-        return done.stdout
+            Path(log).write_text(stdout + stderr)
+        if process.returncode != 0:
+            last = (stderr.strip() or stdout.strip()).splitlines()
+            raise EvodynError(f"evodyn {' '.join(map(str, args[:2]))} failed: {last[-1] if last else process.returncode}")
+        return stdout
+
+    def stop(self, signal_number):
+        """Passes a stop request on to every evodyn running: an evolution saves its checkpoint and
+        exits, so that a later invocation resumes it and no run is left going on its own."""
+        with self._lock:
+            running = list(self._running)
+        for process in running:
+            process.send_signal(signal_number)
 
     def json(self, *args):
         return json.loads(self(*args, "--json"))
