@@ -102,11 +102,12 @@ INSTANTIATE_TEST_SUITE_P(SigintAndSigterm, OneStopSignal, ::testing::Values(SIGI
                          [](const auto& info) { return info.param == SIGINT ? "SIGINT" : "SIGTERM"; });
 
 TEST_F(StopSignals, AStopInsideGenerationZeroSaysSoAndResumesIdentically) {
-  // Generation 0 of 500 genomes takes about a second: the signal lands inside it.
+  // Generation 0 of 500 genomes takes about a second: the signal lands inside it. The last
+  // --set of a key wins, so these come after start_args' own population and budget.
   auto args = [&](const fs::path& out) {
     std::vector<std::string> a = start_args(out);
-    a.insert(a.begin() + 3, {"--set", "ga.population_size=500", "--set", "ga.total_trials=1000", "--set",
-                             "task.duration=50"});
+    a.insert(a.end(), {"--set", "ga.population_size=500", "--set", "ga.total_trials=1000", "--set",
+                       "task.duration=50"});
     return a;
   };
   const fs::path dir = root_ / "stopped";
