@@ -1,12 +1,16 @@
 // evodyn analyze scripted: walk a body with a fixed open-loop tripod or pronk, no controller: the
 // distance a body allows each gait, for a given period and duty or the best of a grid of them.
+// The planar insect by default; an experiment config (or --task walker3d) names the body and
+// its settings, so the 3-D insect walks with its gravity, timestep and double stance.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 
 #include "command.hpp"
 #include "evodyn/analysis/scripted_gait.hpp"
+#include "evodyn/experiment/experiment.hpp"
 #include "evodyn/sim/mujoco_model.hpp"
+#include "evodyn/tasks/walker3d/record_json.hpp"
 
 namespace evodyn::cli {
 namespace {
@@ -18,21 +22,62 @@ std::vector<double> grid(double lo, double hi, double step) {
   return values;
 }
 
+struct Options {
+  std::string config_path, task = "walker", model, pattern = "tripod", fallen_stance;
+  std::vector<std::string> assignments;
+  double duration = 220.0;
+  std::optional<double> period, duty;
+  double stance_command = -1.0, swing_command = 1.0;
+  int threads = 0;
+  bool json = false;
+};
+
+// The experiment whose body is walked: the config file's, or the task kind's defaults.
+Config body_config(const Options& o) {
+  Config config = o.config_path.empty() ? experiment_defaults(o.task, tasks()) : load_experiment(o.config_path, tasks());
+  for (const auto& a : o.assignments) config.set_from_string(a);
+  if (!o.model.empty()) config.set("task.model", o.model);
+  const std::string& kind = config.task_name();
+  if (kind != "walker" && kind != "walker3d")
+    throw Error(config.source() + ": analyze scripted walks an insect (task walker or walker3d), not task " + kind);
+  if (!o.fallen_stance.empty()) {
+    if (kind == "walker3d") throw Error("--fallen-stance: the 3-D insect (task walker3d) stands or falls by physics");
+    config.set("task.fallen_stance", o.fallen_stance);
+  }
+  return config;
+}
+
+void print_text(const Config& config, const ScriptedSearch& best, double duration) {
+  const ScriptedWalk& walk = best.walk;
+  const bool sliding = !walk.physical && best.gait.fallen_stance == FallenStance::Slide;
+  std::printf("%s on %s, %g time units%s%s\n", pattern_name(best.gait.pattern), config.get_string("task.model").c_str(),
+              duration, sliding ? ", planted feet slide while fallen" : "",
+              best.walks > 1 ? (", best of " + std::to_string(best.walks) + " periods x duties").c_str() : "");
+  if (best.diverged > 0) std::printf("%d of the walks diverged and were left out\n", best.diverged);
+  std::printf("period %g  duty %g  distance %.3f  speed %.4f  %s %.1f%%  falls %d\n", best.gait.period, best.gait.duty,
+              walk.distance, walk.speed, walk.physical ? "off the belly" : "stable", 100.0 * walk.stable_fraction,
+              walk.falls);
+  if (walk.physical) {
+    const nlohmann::json r = record_json(*walk.physical, duration);
+    std::printf("slip %.3f  largest roll %.1f deg, pitch %.1f deg  heading drift %.1f deg\n", r["slip"].get<double>(),
+                r["max_roll_degrees"].get<double>(), r["max_pitch_degrees"].get<double>(),
+                r["heading_drift_degrees"].get<double>());
+  }
+}
+
 }  // namespace
 
 Command analyze_scripted_command() {
   return {"analyze scripted",
           "Walk a body with a fixed open-loop tripod or pronk (no controller): the distance the body allows each gait",
           [](CLI::App& app) {
-  struct Options {
-    std::string model = "insect.xml", pattern = "tripod", fallen_stance = "hold";
-    double duration = 220.0;
-    std::optional<double> period, duty;
-    double stance_command = -1.0, swing_command = 1.0;
-    bool json = false;
-  };
   auto o = std::make_shared<Options>();
-  app.add_option("--model", o->model, "MJCF body (a shipped name such as insect.xml, or a file)");
+  app.add_option("--config", o->config_path,
+                 "Experiment config whose body and settings are walked (a walker or walker3d config)");
+  app.add_option("--task", o->task, "Without --config: walker (the planar insect) or walker3d (the 3-D insect)")
+      ->check(CLI::IsMember({"walker", "walker3d"}));
+  app.add_option("--set", o->assignments, "Override a config key: KEY=VALUE (repeatable), e.g. task.gravity=2");
+  app.add_option("--model", o->model, "MJCF body (a shipped name such as insect.xml, or a file): task.model");
   app.add_option("--gait", o->pattern, "tripod (L1 R2 L3 against R1 L2 R3, half a cycle apart) or pronk (every leg at once)")
       ->check(CLI::IsMember({"tripod", "pronk"}));
   app.add_option("--duration", o->duration, "Time units to walk")->check(CLI::Range(0.1, 1e6));
@@ -44,32 +89,43 @@ Command analyze_scripted_command() {
       ->check(CLI::Range(-1.0, 1.0));
   app.add_option("--swing-command", o->swing_command, "Hip command of an up leg")->check(CLI::Range(-1.0, 1.0));
   app.add_option("--fallen-stance", o->fallen_stance,
-                 "What planted legs do while the body has fallen: hold or slide (task.fallen_stance)")
+                 "Planar insect: what planted legs do while the body has fallen, hold or slide (task.fallen_stance)")
       ->check(CLI::IsMember({"hold", "slide"}));
+  app.add_option("--threads", o->threads, "Walks at a time, 0 = one per core (the result does not depend on it)");
   app.add_flag("--json", o->json, "Print as JSON");
   return CommandRun([o] {
-    const auto model = shared_model(o->model);
-    const InsectLayout layout = InsectLayout::from_model(model.get(), o->model);
+    const Config config = body_config(*o);
     ScriptedGait base{.pattern = parse_scripted_pattern(o->pattern),
                       .stance_command = o->stance_command,
-                      .swing_command = o->swing_command,
-                      .fallen_stance = parse_fallen_stance(o->fallen_stance)};
+                      .swing_command = o->swing_command};
     const std::vector<double> periods = o->period ? std::vector<double>{*o->period} : grid(1.0, 30.0, 0.5);
     const std::vector<double> duties = o->duty ? std::vector<double>{*o->duty} : grid(0.05, 0.95, 0.05);
-    const ScriptedSearch best = best_scripted_gait(model.get(), layout, base, o->duration, periods, duties);
+    ScriptedSearch best;
+    if (config.task_name() == "walker3d") {
+      const auto model = load_walker3d_model(config);
+      best = best_scripted_gait([&](const ScriptedGait& g) { return walk_scripted_gait(*model, g, o->duration); }, base,
+                                periods, duties, o->threads);
+    } else {
+      base.fallen_stance = parse_fallen_stance(config.get_string("task.fallen_stance"));
+      const auto model = shared_model(config.get_string("task.model"));
+      const InsectLayout layout = InsectLayout::from_model(model.get(), config.get_string("task.model"));
+      const double timestep = config.get_double("task.timestep");
+      best = best_scripted_gait(
+          [&](const ScriptedGait& g) { return walk_scripted_gait(model.get(), layout, g, o->duration, timestep); },
+          base, periods, duties, o->threads);
+    }
+    if (best.diverged == best.walks)
+      throw Error("analyze scripted: every walk's simulation diverged (" + std::to_string(best.walks) + " of them)");
     if (o->json) {
-      nlohmann::json j = scripted_to_json(best.gait, best.walk);
-      j["model"] = o->model;
+      nlohmann::json j = scripted_to_json(best.gait, best.walk, o->duration);
+      j["task"] = config.task_name();
+      j["model"] = config.get_string("task.model");
       j["duration"] = o->duration;
       j["grid_points"] = best.walks;
+      j["diverged_walks"] = best.diverged;
       std::cout << j.dump(2) << "\n";
     } else {
-      std::printf("%s on %s, %g time units%s%s\n", pattern_name(best.gait.pattern), o->model.c_str(), o->duration,
-                  best.gait.fallen_stance == FallenStance::Slide ? ", planted feet slide while fallen" : "",
-                  best.walks > 1 ? (", best of " + std::to_string(best.walks) + " periods x duties").c_str() : "");
-      std::printf("period %g  duty %g  distance %.3f  speed %.4f  stable %.1f%%  falls %d\n", best.gait.period,
-                  best.gait.duty, best.walk.distance, best.walk.speed, 100.0 * best.walk.stable_fraction,
-                  best.walk.falls);
+      print_text(config, best, o->duration);
     }
     return 0;
   });

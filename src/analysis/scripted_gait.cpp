@@ -3,25 +3,33 @@
 #include <cmath>
 
 #include "evodyn/base/error.hpp"
+#include "evodyn/base/parallel_for.hpp"
+#include "evodyn/sim/divergence.hpp"
+#include "evodyn/tasks/walker3d/record_json.hpp"
 
 namespace evodyn {
 namespace {
 
-bool in_first_tripod(const LegLayout& leg) { return (leg.segment + (leg.side == 'R' ? 1 : 0)) % 2 == 1; }
+bool in_first_tripod(char side, int segment) { return (segment + (side == 'R' ? 1 : 0)) % 2 == 1; }
 
-bool foot_down(const ScriptedGait& gait, const LegLayout& leg, double time) {
-  double phase = std::fmod(time / gait.period, 1.0);
-  if (gait.pattern == ScriptedPattern::Tripod && !in_first_tripod(leg)) phase = std::fmod(phase + 0.5, 1.0);
-  return phase < gait.duty;
+void check_gait(const ScriptedGait& gait) {
+  if (!(gait.period > 0.0) || !(gait.duty > 0.0 && gait.duty < 1.0))
+    throw Error("scripted gait: the period must be positive and the duty inside (0, 1)");
 }
 
 }  // namespace
 
+bool scripted_foot_down(const ScriptedGait& gait, char side, int segment, double time) {
+  check_gait(gait);
+  double phase = std::fmod(time / gait.period, 1.0);
+  if (gait.pattern == ScriptedPattern::Tripod && !in_first_tripod(side, segment)) phase = std::fmod(phase + 0.5, 1.0);
+  return phase < gait.duty;
+}
+
 ScriptedWalk walk_scripted_gait(const mjModel* model, const InsectLayout& layout, const ScriptedGait& gait,
-                                double duration) {
-  if (!(gait.period > 0.0) || !(gait.duty > 0.0 && gait.duty < 1.0))
-    throw Error("scripted gait: the period must be positive and the duty inside (0, 1)");
-  InsectBody body(model, layout, 0.0, gait.fallen_stance);
+                                double duration, double timestep) {
+  check_gait(gait);
+  InsectBody body(model, layout, timestep, gait.fallen_stance);
   const std::vector<double> upright(layout.legs.size(), 0.0);
   body.reset(upright);
   const long steps = std::lround(duration / body.dt());
@@ -29,18 +37,22 @@ ScriptedWalk walk_scripted_gait(const mjModel* model, const InsectLayout& layout
   long stable_steps = 0;
   bool was_stable = true;
   ScriptedWalk walk;
-  for (long s = 0; s < steps; ++s) {
-    const double time = static_cast<double>(s) * body.dt();
-    for (int i = 0; i < body.leg_count(); ++i) {
-      const bool down = foot_down(gait, layout.legs[i], time);
-      body.set_foot(i, down);
-      body.set_command(i, down ? gait.stance_command : gait.swing_command);
+  try {
+    for (long s = 0; s < steps; ++s) {
+      const double time = static_cast<double>(s) * body.dt();
+      for (int i = 0; i < body.leg_count(); ++i) {
+        const bool down = scripted_foot_down(gait, layout.legs[i].side, layout.legs[i].segment, time);
+        body.set_foot(i, down);
+        body.set_command(i, down ? gait.stance_command : gait.swing_command);
+      }
+      body.step();
+      const bool stable = body.walked_supported();
+      if (stable) ++stable_steps;
+      if (was_stable && !stable) ++walk.falls;
+      was_stable = stable;
     }
-    body.step();
-    const bool stable = body.walked_supported();
-    if (stable) ++stable_steps;
-    if (was_stable && !stable) ++walk.falls;
-    was_stable = stable;
+  } catch (const SimulationDiverged&) {
+    walk.diverged = true;
   }
   walk.distance = body.body_x() - start;
   walk.speed = walk.distance / duration;
@@ -48,19 +60,60 @@ ScriptedWalk walk_scripted_gait(const mjModel* model, const InsectLayout& layout
   return walk;
 }
 
-ScriptedSearch best_scripted_gait(const mjModel* model, const InsectLayout& layout, const ScriptedGait& base,
-                                  double duration, std::span<const double> periods, std::span<const double> duties) {
-  ScriptedSearch best;
-  for (const double period : periods) {
+ScriptedWalk walk_scripted_gait(const Walker3dModel& model, const ScriptedGait& gait, double duration) {
+  check_gait(gait);
+  const Walker3dSettings& settings = model.settings();
+  Insect3dBody body(model.body_model(), model.layout(), settings.control_step, settings.min_double_stance);
+  const std::vector<double> upright(model.layout().legs.size(), 0.0);
+  body.reset(upright, settings.settle);
+  const long steps = std::lround(duration / body.dt());
+  ScriptedWalk walk;
+  try {
+    for (long s = 0; s < steps; ++s) {
+      for (int i = 0; i < body.leg_count(); ++i) {
+        const LegLabel& leg = model.layout().legs[i].name;
+        const bool down = scripted_foot_down(gait, leg.side, leg.segment, body.time());
+        body.set_foot(i, down);
+        body.set_command(i, down ? gait.stance_command : gait.swing_command);
+      }
+      body.step();
+    }
+  } catch (const SimulationDiverged&) {
+    walk.diverged = true;
+  }
+  const Walk3dRecord& record = body.record();
+  walk.distance = record.distance;
+  walk.speed = walk.distance / duration;
+  walk.falls = record.falls;
+  walk.stable_fraction = duration > 0.0 ? 1.0 - record.fallen_time / duration : 0.0;
+  walk.physical = record;
+  return walk;
+}
+
+ScriptedSearch best_scripted_gait(const ScriptedWalker& walk, const ScriptedGait& base, std::span<const double> periods,
+                                  std::span<const double> duties, int threads) {
+  std::vector<ScriptedGait> grid;
+  for (const double period : periods)
     for (const double duty : duties) {
       ScriptedGait gait = base;
       gait.period = period;
       gait.duty = duty;
-      const ScriptedWalk walk = walk_scripted_gait(model, layout, gait, duration);
-      if (best.walks++ == 0 || walk.distance > best.walk.distance) {
-        best.gait = gait;
-        best.walk = walk;
-      }
+      grid.push_back(gait);
+    }
+  std::vector<ScriptedWalk> walks(grid.size());
+  parallel_for(grid.size(), threads, [&](std::size_t i) { walks[i] = walk(grid[i]); });
+  ScriptedSearch best;
+  best.walks = static_cast<int>(grid.size());
+  bool found = false;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    if (walks[i].diverged) {
+      ++best.diverged;
+      continue;
+    }
+    if (!found || walks[i].distance > best.walk.distance) {
+      best.gait = grid[i];
+      best.walk = walks[i];
+      found = true;
     }
   }
   return best;
@@ -74,17 +127,22 @@ ScriptedPattern parse_scripted_pattern(const std::string& word) {
 
 const char* pattern_name(ScriptedPattern pattern) { return pattern == ScriptedPattern::Tripod ? "tripod" : "pronk"; }
 
-nlohmann::json scripted_to_json(const ScriptedGait& gait, const ScriptedWalk& walk) {
-  return {{"pattern", pattern_name(gait.pattern)},
-          {"period", gait.period},
-          {"duty", gait.duty},
-          {"stance_command", gait.stance_command},
-          {"swing_command", gait.swing_command},
-          {"fallen_stance", fallen_stance_name(gait.fallen_stance)},
-          {"distance", walk.distance},
-          {"speed", walk.speed},
-          {"stable_fraction", walk.stable_fraction},
-          {"falls", walk.falls}};
+nlohmann::json scripted_to_json(const ScriptedGait& gait, const ScriptedWalk& walk, double duration) {
+  nlohmann::json j = {{"pattern", pattern_name(gait.pattern)},
+                      {"period", gait.period},
+                      {"duty", gait.duty},
+                      {"stance_command", gait.stance_command},
+                      {"swing_command", gait.swing_command},
+                      {"distance", walk.distance},
+                      {"speed", walk.speed},
+                      {"stable_fraction", walk.stable_fraction},
+                      {"falls", walk.falls},
+                      {"diverged", walk.diverged}};
+  if (walk.physical)
+    j["physical"] = record_json(*walk.physical, duration);
+  else
+    j["fallen_stance"] = fallen_stance_name(gait.fallen_stance);
+  return j;
 }
 
 }  // namespace evodyn

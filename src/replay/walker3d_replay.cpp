@@ -2,7 +2,6 @@
 // time, the body's distance along its start heading, across it, its height and attitude, the
 // belly off the floor, leg angles, foot states), the gait diagram, and summary.json with each
 // walk's record (falls, slip, largest roll and pitch, heading drift) and gait analysis.
-#include <numbers>
 
 #include "evodyn/analysis/gait.hpp"
 #include "evodyn/base/rng.hpp"
@@ -11,6 +10,7 @@
 #include "evodyn/io/plot.hpp"
 #include "evodyn/replay/replay.hpp"
 #include "evodyn/replay/trace_table.hpp"
+#include "evodyn/tasks/walker3d/record_json.hpp"
 #include "evodyn/tasks/walker3d/trace.hpp"
 #include "walk_columns.hpp"
 
@@ -31,21 +31,6 @@ TraceTable walk3d_table(const Walk3dTrace& walk) {
   table.add("stable", std::vector<double>(g.stable.begin(), g.stable.end()));
   add_leg_columns(table, g);
   return table;
-}
-
-double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
-
-nlohmann::json record_json(const Walk3dRecord& r, double duration) {
-  return {{"distance", r.distance},
-          {"speed", r.distance / duration},
-          {"sideways", r.sideways},
-          {"falls", r.falls},
-          {"fallen_time", r.fallen_time},
-          {"slip", r.slip},
-          {"max_roll_degrees", degrees(r.max_roll)},
-          {"max_pitch_degrees", degrees(r.max_pitch)},
-          {"heading_drift_degrees", degrees(r.heading_drift)},
-          {"mujoco_warnings", r.mujoco_warnings}};
 }
 
 }  // namespace

@@ -1,12 +1,16 @@
 #pragma once
 // Fixed open-loop stepping patterns walked on an insect body, with no controller: what a body
 // allows a tripod and a pronk (every leg at once) to reach. A baseline for evolved gaits, and a
-// way to see what a change of body (masses, decay, ranges) does to each gait.
+// way to see what a change of body (masses, decay, ranges, the 3-D insect's physics) does to
+// each gait.
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
 #include <string>
 
 #include "evodyn/tasks/walker/body.hpp"
+#include "evodyn/tasks/walker3d/task.hpp"
 
 namespace evodyn {
 
@@ -16,7 +20,8 @@ enum class ScriptedPattern { Tripod, Pronk };
 // segment number plus side is odd, R counting 1) are down for the first `duty` of each cycle, the
 // other tripod half a cycle later. Pronk: every foot is down for the first `duty` of each cycle.
 // A down leg's hip command is `stance_command` (negative pushes the body forward), an up leg's
-// `swing_command`. The body walks under `fallen_stance` (task.fallen_stance's rule).
+// `swing_command`. The planar body walks under `fallen_stance` (task.fallen_stance's rule); the
+// 3-D insect has no such rule.
 struct ScriptedGait {
   ScriptedPattern pattern = ScriptedPattern::Tripod;
   double period = 6.0;
@@ -26,29 +31,43 @@ struct ScriptedGait {
   FallenStance fallen_stance = FallenStance::Hold;
 };
 
+// Whether the gait holds this leg's foot down at `time` (throws Error on a bad period or duty).
+bool scripted_foot_down(const ScriptedGait& gait, char side, int segment, double time);
+
 struct ScriptedWalk {
-  double distance = 0.0;         // forward travel of the body
+  double distance = 0.0;         // forward travel of the body (3-D: along its start heading)
   double speed = 0.0;            // distance / duration
-  double stable_fraction = 0.0;  // of the steps
-  int falls = 0;                 // stable -> unstable transitions
+  double stable_fraction = 0.0;  // planar: of the steps statically stable; 3-D: of the time off the belly
+  int falls = 0;                 // planar: stable -> unstable transitions; 3-D: the belly coming down
+  bool diverged = false;         // the simulation blew up: the walk is never the best of a search
+  std::optional<Walk3dRecord> physical;  // the 3-D insect's record (slip, roll, pitch, heading drift)
 };
 
-// Walks `duration` time units from rest with every leg at angle 0 and every foot up.
+// The planar insect: walks `duration` time units from rest with every leg at angle 0 and every
+// foot up, at `timestep` (0: the model's).
 ScriptedWalk walk_scripted_gait(const mjModel* model, const InsectLayout& layout, const ScriptedGait& gait,
-                                double duration);
+                                double duration, double timestep = 0.0);
+// The 3-D insect as `model`'s settings make it (gravity, timestep, control step, double stance):
+// every hip at 0, standing for the settings' settle time, then `duration` time units.
+ScriptedWalk walk_scripted_gait(const Walker3dModel& model, const ScriptedGait& gait, double duration);
 
 struct ScriptedSearch {
   ScriptedGait gait;  // the farthest-walking period and duty of the grid
   ScriptedWalk walk;
   int walks = 0;      // grid points tried
+  int diverged = 0;   // of them, walks whose simulation blew up
 };
 
-// Tries every period x duty of the grids (other fields from `base`); ties keep the first.
-ScriptedSearch best_scripted_gait(const mjModel* model, const InsectLayout& layout, const ScriptedGait& base,
-                                  double duration, std::span<const double> periods, std::span<const double> duties);
+// Tries every period x duty of the grids (other fields from `base`) with `walk`, on `threads`
+// threads (<= 0: one per core; `walk` is then called from several at once); ties keep the first
+// grid point, so the result does not depend on the thread count.
+using ScriptedWalker = std::function<ScriptedWalk(const ScriptedGait&)>;
+ScriptedSearch best_scripted_gait(const ScriptedWalker& walk, const ScriptedGait& base, std::span<const double> periods,
+                                  std::span<const double> duties, int threads = 1);
 
 ScriptedPattern parse_scripted_pattern(const std::string& word);  // "tripod" or "pronk"; Error otherwise
 const char* pattern_name(ScriptedPattern pattern);
-nlohmann::json scripted_to_json(const ScriptedGait& gait, const ScriptedWalk& walk);
+// `duration`: the walk's, for the 3-D record's speed.
+nlohmann::json scripted_to_json(const ScriptedGait& gait, const ScriptedWalk& walk, double duration);
 
 }  // namespace evodyn
