@@ -60,6 +60,15 @@ ScriptedWalk walk_scripted_gait(const mjModel* model, const InsectLayout& layout
   return walk;
 }
 
+void command_scripted_gait(Insect3dBody& body, const ScriptedGait& gait) {
+  for (int i = 0; i < body.leg_count(); ++i) {
+    const LegLabel& leg = body.layout().legs[i].name;
+    const bool down = scripted_foot_down(gait, leg.side, leg.segment, body.time());
+    body.set_foot(i, down);
+    body.set_command(i, down ? gait.stance_command : gait.swing_command);
+  }
+}
+
 ScriptedWalk walk_scripted_gait(const Walker3dModel& model, const ScriptedGait& gait, double duration) {
   check_gait(gait);
   const Walker3dSettings& settings = model.settings();
@@ -70,12 +79,7 @@ ScriptedWalk walk_scripted_gait(const Walker3dModel& model, const ScriptedGait& 
   ScriptedWalk walk;
   try {
     for (long s = 0; s < steps; ++s) {
-      for (int i = 0; i < body.leg_count(); ++i) {
-        const LegLabel& leg = model.layout().legs[i].name;
-        const bool down = scripted_foot_down(gait, leg.side, leg.segment, body.time());
-        body.set_foot(i, down);
-        body.set_command(i, down ? gait.stance_command : gait.swing_command);
-      }
+      command_scripted_gait(body, gait);
       body.step();
     }
   } catch (const SimulationDiverged&) {

@@ -10,13 +10,7 @@ namespace evodyn::testing {
 
 // One control step of the tripod at the body's clock.
 inline void step_scripted_tripod(Insect3dBody& body, double period) {
-  const ScriptedGait tripod{.pattern = ScriptedPattern::Tripod, .period = period, .duty = 0.5};
-  for (int leg = 0; leg < body.leg_count(); ++leg) {
-    const LegLabel& label = body.layout().legs[leg].name;
-    const bool down = scripted_foot_down(tripod, label.side, label.segment, body.time());
-    body.set_foot(leg, down);
-    body.set_command(leg, down ? tripod.stance_command : tripod.swing_command);
-  }
+  command_scripted_gait(body, ScriptedGait{.pattern = ScriptedPattern::Tripod, .period = period, .duty = 0.5});
   body.step();
 }
 

@@ -47,6 +47,9 @@ struct ScriptedWalk {
 // foot up, at `timestep` (0: the model's).
 ScriptedWalk walk_scripted_gait(const mjModel* model, const InsectLayout& layout, const ScriptedGait& gait,
                                 double duration, double timestep = 0.0);
+// Sets each foot and hip command of the 3-D insect as the gait has them at the body's clock (the
+// caller then steps it).
+void command_scripted_gait(Insect3dBody& body, const ScriptedGait& gait);
 // The 3-D insect as `model`'s settings make it (gravity, timestep, control step, double stance):
 // every hip at 0, standing for the settings' settle time, then `duration` time units.
 ScriptedWalk walk_scripted_gait(const Walker3dModel& model, const ScriptedGait& gait, double duration);
