@@ -1,10 +1,12 @@
-// evodyn.analyze_gait and evodyn.analyze_behavior: what `evodyn analyze gait --json` and
-// `evodyn analyze behavior --json` print, from the analysis layer they call.
+// evodyn.analyze_gait, evodyn.analyze_behavior and evodyn.scripted_gait: what `evodyn analyze
+// gait --json`, `analyze behavior --json` and `analyze scripted --json` print, from the analysis
+// layer they call.
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
 #include "evodyn/analysis/behavior_report.hpp"
 #include "evodyn/analysis/gait_walks.hpp"
+#include "evodyn/analysis/scripted_gait.hpp"
 
 namespace evodyn::python {
 namespace {
@@ -61,6 +63,28 @@ void bind_analysis(py::module_& m) {
       py::arg("genome"), py::kw_only(), py::arg("starts") = 0, py::arg("seed") = 1,
       py::arg("explicit_starts") = std::vector<std::vector<double>>{}, py::arg("overrides") = py::dict(),
       "What `evodyn analyze behavior --json` prints: chemotaxis success, near-patch class, approach strategy");
+
+  m.def(
+      "scripted_gait",
+      [](const Config& config, const std::string& gait, std::optional<double> period, std::optional<double> duty,
+         double duration, double stance_command, double swing_command, int threads) {
+        if (!(duration > 0.0)) throw py::value_error("duration must be positive");
+        ScriptedRequest request{.duration = duration, .period = period, .duty = duty, .threads = threads};
+        request.base.pattern = parse_scripted_pattern(gait);
+        request.base.stance_command = stance_command;
+        request.base.swing_command = swing_command;
+        nlohmann::json report;
+        {
+          py::gil_scoped_release walking;
+          report = scripted_report(config, search_scripted_gait(config, request), duration);
+        }
+        return to_python(report);
+      },
+      py::arg("config"), py::kw_only(), py::arg("gait") = "tripod", py::arg("period") = py::none(),
+      py::arg("duty") = py::none(), py::arg("duration") = 220.0, py::arg("stance_command") = -1.0,
+      py::arg("swing_command") = 1.0, py::arg("threads") = 0,
+      "What `evodyn analyze scripted --json` prints: an open-loop tripod or pronk walked on the insect `config` "
+      "names (a walker or walker3d experiment), at a period and duty or the best of the default grid");
 }
 
 }  // namespace evodyn::python

@@ -2,33 +2,21 @@
 // distance a body allows each gait, for a given period and duty or the best of a grid of them.
 // The planar insect by default; an experiment config (or --task walker3d) names the body and
 // its settings, so the 3-D insect walks with its gravity, timestep and double stance.
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 
 #include "command.hpp"
 #include "evodyn/analysis/scripted_gait.hpp"
 #include "evodyn/experiment/experiment.hpp"
-#include "evodyn/sim/mujoco_model.hpp"
 #include "evodyn/tasks/walker3d/record_json.hpp"
 
 namespace evodyn::cli {
 namespace {
 
-std::vector<double> grid(double lo, double hi, double step) {
-  std::vector<double> values;
-  // Rounded so that the printed grid points read 0.7, not 0.7000000000000001.
-  for (int k = 0; lo + k * step <= hi + 1e-9; ++k) values.push_back(std::round((lo + k * step) * 1e6) / 1e6);
-  return values;
-}
-
 struct Options {
   std::string config_path, task = "walker", model, pattern = "tripod", fallen_stance;
   std::vector<std::string> assignments;
-  double duration = 220.0;
-  std::optional<double> period, duty;
-  double stance_command = -1.0, swing_command = 1.0;
-  int threads = 0;
+  ScriptedRequest request;
   bool json = false;
 };
 
@@ -37,11 +25,9 @@ Config body_config(const Options& o) {
   Config config = o.config_path.empty() ? experiment_defaults(o.task, tasks()) : load_experiment(o.config_path, tasks());
   for (const auto& a : o.assignments) config.set_from_string(a);
   if (!o.model.empty()) config.set("task.model", o.model);
-  const std::string& kind = config.task_name();
-  if (kind != "walker" && kind != "walker3d")
-    throw Error(config.source() + ": analyze scripted walks an insect (task walker or walker3d), not task " + kind);
   if (!o.fallen_stance.empty()) {
-    if (kind == "walker3d") throw Error("--fallen-stance: the 3-D insect (task walker3d) stands or falls by physics");
+    if (config.task_name() == "walker3d")
+      throw Error("--fallen-stance: the 3-D insect (task walker3d) stands or falls by physics");
     config.set("task.fallen_stance", o.fallen_stance);
   }
   return config;
@@ -72,6 +58,7 @@ Command analyze_scripted_command() {
           "Walk a body with a fixed open-loop tripod or pronk (no controller): the distance the body allows each gait",
           [](CLI::App& app) {
   auto o = std::make_shared<Options>();
+  ScriptedRequest& r = o->request;
   app.add_option("--config", o->config_path,
                  "Experiment config whose body and settings are walked (a walker or walker3d config)");
   app.add_option("--task", o->task, "Without --config: walker (the planar insect) or walker3d (the 3-D insect)")
@@ -80,53 +67,28 @@ Command analyze_scripted_command() {
   app.add_option("--model", o->model, "MJCF body (a shipped name such as insect.xml, or a file): task.model");
   app.add_option("--gait", o->pattern, "tripod (L1 R2 L3 against R1 L2 R3, half a cycle apart) or pronk (every leg at once)")
       ->check(CLI::IsMember({"tripod", "pronk"}));
-  app.add_option("--duration", o->duration, "Time units to walk")->check(CLI::Range(0.1, 1e6));
-  app.add_option("--period", o->period, "Cycle length in time units (default: the best of 1, 1.5, ... 30)")
+  app.add_option("--duration", r.duration, "Time units to walk")->check(CLI::Range(0.1, 1e6));
+  app.add_option("--period", r.period, "Cycle length in time units (default: the best of 1, 1.5, ... 30)")
       ->check(CLI::Range(0.01, 1e6));
-  app.add_option("--duty", o->duty, "Fraction of the cycle a foot is down (default: the best of 0.05, 0.1, ... 0.95)")
+  app.add_option("--duty", r.duty, "Fraction of the cycle a foot is down (default: the best of 0.05, 0.1, ... 0.95)")
       ->check(CLI::Range(0.001, 0.999));
-  app.add_option("--stance-command", o->stance_command, "Hip command of a down leg (negative pushes the body forward)")
+  app.add_option("--stance-command", r.base.stance_command, "Hip command of a down leg (negative pushes the body forward)")
       ->check(CLI::Range(-1.0, 1.0));
-  app.add_option("--swing-command", o->swing_command, "Hip command of an up leg")->check(CLI::Range(-1.0, 1.0));
+  app.add_option("--swing-command", r.base.swing_command, "Hip command of an up leg")->check(CLI::Range(-1.0, 1.0));
   app.add_option("--fallen-stance", o->fallen_stance,
                  "Planar insect: what planted legs do while the body has fallen, hold or slide (task.fallen_stance)")
       ->check(CLI::IsMember({"hold", "slide"}));
-  app.add_option("--threads", o->threads, "Walks at a time, 0 = one per core (the result does not depend on it)");
+  app.add_option("--threads", r.threads, "Walks at a time, 0 = one per core (the result does not depend on it)");
   app.add_flag("--json", o->json, "Print as JSON");
   return CommandRun([o] {
     const Config config = body_config(*o);
-    ScriptedGait base{.pattern = parse_scripted_pattern(o->pattern),
-                      .stance_command = o->stance_command,
-                      .swing_command = o->swing_command};
-    const std::vector<double> periods = o->period ? std::vector<double>{*o->period} : grid(1.0, 30.0, 0.5);
-    const std::vector<double> duties = o->duty ? std::vector<double>{*o->duty} : grid(0.05, 0.95, 0.05);
-    ScriptedSearch best;
-    if (config.task_name() == "walker3d") {
-      const auto model = load_walker3d_model(config);
-      best = best_scripted_gait([&](const ScriptedGait& g) { return walk_scripted_gait(*model, g, o->duration); }, base,
-                                periods, duties, o->threads);
-    } else {
-      base.fallen_stance = parse_fallen_stance(config.get_string("task.fallen_stance"));
-      const auto model = shared_model(config.get_string("task.model"));
-      const InsectLayout layout = InsectLayout::from_model(model.get(), config.get_string("task.model"));
-      const double timestep = config.get_double("task.timestep");
-      best = best_scripted_gait(
-          [&](const ScriptedGait& g) { return walk_scripted_gait(model.get(), layout, g, o->duration, timestep); },
-          base, periods, duties, o->threads);
-    }
-    if (best.diverged == best.walks)
-      throw Error("analyze scripted: every walk's simulation diverged (" + std::to_string(best.walks) + " of them)");
-    if (o->json) {
-      nlohmann::json j = scripted_to_json(best.gait, best.walk, o->duration);
-      j["task"] = config.task_name();
-      j["model"] = config.get_string("task.model");
-      j["duration"] = o->duration;
-      j["grid_points"] = best.walks;
-      j["diverged_walks"] = best.diverged;
-      std::cout << j.dump(2) << "\n";
-    } else {
-      print_text(config, best, o->duration);
-    }
+    ScriptedRequest request = o->request;
+    request.base.pattern = parse_scripted_pattern(o->pattern);
+    const ScriptedSearch best = search_scripted_gait(config, request);
+    if (o->json)
+      std::cout << scripted_report(config, best, request.duration).dump(2) << "\n";
+    else
+      print_text(config, best, request.duration);
     return 0;
   });
 }};

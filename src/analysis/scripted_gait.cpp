@@ -5,6 +5,7 @@
 #include "evodyn/base/error.hpp"
 #include "evodyn/base/parallel_for.hpp"
 #include "evodyn/sim/divergence.hpp"
+#include "evodyn/sim/mujoco_model.hpp"
 #include "evodyn/tasks/walker3d/record_json.hpp"
 
 namespace evodyn {
@@ -121,6 +122,55 @@ ScriptedSearch best_scripted_gait(const ScriptedWalker& walk, const ScriptedGait
     }
   }
   return best;
+}
+
+namespace {
+
+std::vector<double> grid(double lo, double hi, double step) {
+  std::vector<double> values;
+  // Rounded so that the printed grid points read 0.7, not 0.7000000000000001.
+  for (int k = 0; lo + k * step <= hi + 1e-9; ++k) values.push_back(std::round((lo + k * step) * 1e6) / 1e6);
+  return values;
+}
+
+}  // namespace
+
+ScriptedSearch search_scripted_gait(const Config& config, const ScriptedRequest& request) {
+  const std::string& kind = config.task_name();
+  if (kind != "walker" && kind != "walker3d")
+    throw Error(config.source() + ": analyze scripted walks an insect (task walker or walker3d), not task " + kind);
+  const std::vector<double> periods = request.period ? std::vector<double>{*request.period} : grid(1.0, 30.0, 0.5);
+  const std::vector<double> duties = request.duty ? std::vector<double>{*request.duty} : grid(0.05, 0.95, 0.05);
+  const double duration = request.duration;
+  ScriptedSearch best;
+  if (kind == "walker3d") {
+    const auto model = load_walker3d_model(config);
+    best = best_scripted_gait([&](const ScriptedGait& g) { return walk_scripted_gait(*model, g, duration); },
+                              request.base, periods, duties, request.threads);
+  } else {
+    ScriptedGait base = request.base;
+    base.fallen_stance = parse_fallen_stance(config.get_string("task.fallen_stance"));
+    const std::string& path = config.get_string("task.model");
+    const auto model = shared_model(path);
+    const InsectLayout layout = InsectLayout::from_model(model.get(), path);
+    const double timestep = config.get_double("task.timestep");
+    best = best_scripted_gait(
+        [&](const ScriptedGait& g) { return walk_scripted_gait(model.get(), layout, g, duration, timestep); }, base,
+        periods, duties, request.threads);
+  }
+  if (best.diverged == best.walks)
+    throw Error("analyze scripted: every walk's simulation diverged (" + std::to_string(best.walks) + " of them)");
+  return best;
+}
+
+nlohmann::json scripted_report(const Config& config, const ScriptedSearch& best, double duration) {
+  nlohmann::json j = scripted_to_json(best.gait, best.walk, duration);
+  j["task"] = config.task_name();
+  j["model"] = config.get_string("task.model");
+  j["duration"] = duration;
+  j["grid_points"] = best.walks;
+  j["diverged_walks"] = best.diverged;
+  return j;
 }
 
 ScriptedPattern parse_scripted_pattern(const std::string& word) {

@@ -41,3 +41,22 @@ def test_analyses_refuse_a_genome_of_the_other_task(chemotaxis_run, walker_run):
         evodyn.analyze_gait(evodyn.Genome.load(chemotaxis_run / "best.json"))
     with pytest.raises(evodyn.Error, match="not a chemotaxis genome"):
         evodyn.analyze_behavior(evodyn.Genome.load(walker_run / "best.json"))
+
+
+def test_a_scripted_gait_is_the_cli_report_on_either_insect():
+    planar = evodyn.scripted_gait(evodyn.Config.defaults("walker", {"task.fallen_stance": "slide"}),
+                                  period=5.5, duty=0.6, duration=40)
+    assert planar == printed("scripted", "--period", 5.5, "--duty", 0.6, "--duration", 40, "--fallen-stance", "slide")
+    assert planar["fallen_stance"] == "slide" and "physical" not in planar
+    physical = evodyn.scripted_gait(evodyn.Config.defaults("walker3d", {"task.min_double_stance": 0}), gait="pronk",
+                                    period=6, duty=0.5, duration=30, threads=2)
+    assert physical == printed("scripted", "--task", "walker3d", "--set", "task.min_double_stance=0", "--gait", "pronk",
+                               "--period", 6, "--duty", 0.5, "--duration", 30, "--threads", 1)
+    assert physical["physical"]["falls"] >= 1  # every foot up at once: the belly comes down
+
+
+def test_a_scripted_gait_needs_an_insect():
+    with pytest.raises(evodyn.Error, match=r"\(task walker or walker3d\), not task chemotaxis"):
+        evodyn.scripted_gait(evodyn.Config.defaults("chemotaxis"), period=6, duty=0.5)
+    with pytest.raises(evodyn.Error, match="gallop"):
+        evodyn.scripted_gait(evodyn.Config.defaults("walker"), gait="gallop", period=6, duty=0.5)

@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 
+#include "evodyn/config/config.hpp"
 #include "evodyn/tasks/walker/body.hpp"
 #include "evodyn/tasks/walker3d/task.hpp"
 
@@ -67,6 +68,19 @@ struct ScriptedSearch {
 using ScriptedWalker = std::function<ScriptedWalk(const ScriptedGait&)>;
 ScriptedSearch best_scripted_gait(const ScriptedWalker& walk, const ScriptedGait& base, std::span<const double> periods,
                                   std::span<const double> duties, int threads = 1);
+
+// A search on the insect an experiment config names: task walker (its task.model, task.timestep
+// and task.fallen_stance) or walker3d (its body, gravity, timestep and double stance).
+struct ScriptedRequest {
+  ScriptedGait base;                   // pattern and commands; the planar fallen stance is the config's
+  double duration = 220.0;
+  std::optional<double> period, duty;  // unset: the grids 1, 1.5, ... 30 and 0.05, 0.1, ... 0.95
+  int threads = 0;                     // <= 0: one per core
+};
+// Throws Error for a config of another task, and when every walk diverged.
+ScriptedSearch search_scripted_gait(const Config& config, const ScriptedRequest& request);
+// What `evodyn analyze scripted --json` prints for a search.
+nlohmann::json scripted_report(const Config& config, const ScriptedSearch& best, double duration);
 
 ScriptedPattern parse_scripted_pattern(const std::string& word);  // "tripod" or "pronk"; Error otherwise
 const char* pattern_name(ScriptedPattern pattern);
