@@ -4,6 +4,7 @@ finished runs and resuming interrupted ones), analyse the evolved controllers, r
 write docs/REPRODUCTION.md (paper scale) or docs/REPRODUCTION-<scale>.md with a verdict per claim.
 
     python3 experiments/reproduce.py --scale quick|paper [--only NAME ...] [--jobs 1] [--evodyn build/bin/evodyn]
+    python3 experiments/reproduce.py --scale paper --status      # where the runs stand, and the time left
 
 Python 3 standard library only; figures through gnuplot.
 """
@@ -29,7 +30,7 @@ from reproduction.claims_literal import CLAIMS as LITERAL  # noqa: E402
 from reproduction.claims_locomotion import CLAIMS as LOCOMOTION  # noqa: E402
 from reproduction.claims_search import CLAIMS as SEARCH  # noqa: E402
 from reproduction.report import render, write_atomically  # noqa: E402
-from reproduction.runs import Evodyn, EvodynError, RunFolders, run_all  # noqa: E402
+from reproduction.runs import Evodyn, EvodynError, RunFolders, run_all, status_lines  # noqa: E402
 from reproduction.study import Study  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
@@ -50,6 +51,9 @@ def arguments():
                    help="where the runs, figures and report go, laid out as in the repository "
                         "(DIR/experiments/runs/<scale>, DIR/docs/figures/<scale>, DIR/docs/REPRODUCTION*.md); "
                         "default: the repository")
+    p.add_argument("--status", action="store_true",
+                   help="print which runs are finished, under way and still to start, and how long the rest should "
+                        "take; run nothing")
     p.add_argument("--launcher", default="", metavar="COMMAND",
                    help="start each evolution and scoring as one MPI job, e.g. 'mpirun -n 8 --hostfile hosts' "
                         "(--jobs of them at a time; each rank uses the threads of one run)")
@@ -106,6 +110,9 @@ def main():
     threads = max(1, (os.cpu_count() or 1) // a.jobs)
     folders = RunFolders(evodyn, runs_dir, threads)
     specs = plan.run_specs(a.scale, selected, runs_repo_dir)
+    if a.status:
+        print("\n".join(status_lines(folders, specs, a.jobs)))
+        return
     print(f"{len(specs)} runs at {a.scale} scale, {a.jobs} at a time with {threads} threads each", flush=True)
     failed = run_all(folders, specs, a.jobs, lambda line: print(line, flush=True))
 

@@ -18,7 +18,8 @@ def read_result(folder):
     return {"selected": result["best"]["selected_fitness"], "rescored": rescored.get("mean"),
             "rescored_std": rescored.get("std"), "generations": result["generations"],
             "trials": result["trials"], "seconds": result["seconds"], "threads": result["threads"],
-            "stop_reason": result["stop_reason"]}
+            "stop_reason": result["stop_reason"],
+            "build": result.get("build", {}).get("commit", "unknown")}  # the evodyn that evolved it
 
 
 def run_config(folder):

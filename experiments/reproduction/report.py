@@ -96,12 +96,24 @@ def time_lines(runs):
             f"not a measurement, puts it at about {modelled / 60:.0f} min.", ""]
 
 
+def build_lines(runs, commit):
+    """Which evodyn builds evolved the runs, when not only the report's own commit."""
+    builds = Counter(r.result["build"] for r in runs)
+    if not builds or set(builds) == {commit}:
+        return []
+    made = ", ".join(f"{build} ({n} run{'s' if n > 1 else ''})" for build, n in sorted(builds.items()))
+    return [f"**Builds**: the runs were evolved by evodyn {made}, as each run's result.json records (\"-dirty\": "
+            f"built from a working tree with uncommitted changes); a finished run is reused only while its config and "
+            f"the fingerprint of the files it read are what the command's evodyn would run.", ""]
+
+
 def render(study, assessed, commit, command, wall_seconds):
     scale = study.scale
     out = [f"# Reproduction of Beer & Gallagher (1992): {scale} scale", "",
            f"Written by `{command}` from evodyn commit {commit}; do not edit by hand, re-run the command.", "",
            SCALE_TEXT[scale], ""]
     runs = [r for e in plan.EXPERIMENTS for r in study.runs(e.name)]
+    out += build_lines(runs, commit)
     out += time_lines(runs)
     out += ["Errors are the tasks' mean errors (lower is better): chemotaxis, the squared final distance to the patch "
             "centre in px^2; locomotion, (max speed x duration - distance)^2. Every run reports two bests: the "

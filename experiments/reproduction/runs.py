@@ -142,6 +142,11 @@ class RunFolders:
         """The evolution's own time (result.json) of a finished run."""
         return json.loads((self.folder(spec) / "result.json").read_text())["seconds"]
 
+    def progress(self, spec):
+        """(trials spent, trial budget) of an unfinished run, from its checkpoint."""
+        saved = json.loads((self.folder(spec) / "checkpoint.json").read_text())
+        return saved["ga"]["trials"], saved["config"]["ga.total_trials"]
+
 
 def time_left(pending, finished, jobs):
     """Seconds the pending runs should take, `jobs` at a time: each as long as the mean of the finished
@@ -166,6 +171,40 @@ def left_text(seconds):
         return ""
     amount = f"{seconds / 3600:.1f} h" if seconds >= 3600 else f"{seconds / 60:.0f} min"
     return f"; about {amount} of runs left"
+
+
+def status_lines(folders, specs, jobs):
+    """Where a plan stands, without running anything: per experiment its finished runs, the runs
+    under way (trials spent of the budget), those to start and those whose config changed (they
+    start again), then how long the rest should take."""
+    lines, finished_seconds, pending = [], [], []
+    for name in dict.fromkeys(spec.experiment.name for spec in specs):
+        states = {"finished": 0, "absent": 0, "stale": 0}
+        under_way = []
+        for spec in (s for s in specs if s.experiment.name == name):
+            state = folders.state(spec)
+            if state == "finished":
+                finished_seconds.append((spec.experiment, folders.seconds(spec)))
+            else:
+                pending.append(spec)
+            if state == "unfinished":
+                spent, budget = folders.progress(spec)
+                under_way.append(f"seed {spec.seed} at {spent:,} of {budget:,} trials")
+            else:
+                states[state] += 1
+        count = sum(states.values()) + len(under_way)
+        parts = [f"{states['finished']} of {count} finished"]
+        parts += [f"under way: {', '.join(under_way)}"] if under_way else []
+        parts += [f"{states['absent']} to start"] if states["absent"] else []
+        parts += [f"{states['stale']} to start again (another config or body)"] if states["stale"] else []
+        lines.append(f"{name}: {'; '.join(parts)}")
+    done = len(specs) - len(pending)
+    left = time_left(pending, finished_seconds, jobs)
+    estimate = (f"about {left_text(left).removeprefix('; about ')}" if left else
+                "no estimate yet (a family of experiments has no finished run)" if pending else "nothing")
+    lines.append(f"{done} of {len(specs)} runs finished; {estimate}, {jobs} at a time "
+                 "(each run as long as the finished runs of its experiment took)")
+    return lines
 
 
 def run_all(folders, specs, jobs, say):

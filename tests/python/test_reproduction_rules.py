@@ -141,6 +141,16 @@ def test_a_runs_result_keeps_its_thread_count(tmp_path):
         "best": {"selected_fitness": 3.0, "rescored": {"mean": 4.0, "std": 1.0}}, "generations": 97,
         "trials": 48500, "seconds": 700.0, "threads": 2, "stop_reason": "trial budget spent"}))
     assert read_result(tmp_path)["threads"] == 2
+    assert read_result(tmp_path)["build"] == "unknown"  # a result.json from before builds were recorded
+
+
+def test_the_header_names_the_builds_that_evolved_the_runs_when_they_are_not_this_commit():
+    from types import SimpleNamespace
+    from reproduction.report import build_lines
+    runs = [SimpleNamespace(result={"build": b}) for b in ("14c195c-dirty", "14c195c-dirty", "cbcfb05")]
+    [line, _] = build_lines(runs, "5a4ecf5")
+    assert "evolved by evodyn 14c195c-dirty (2 runs), cbcfb05 (1 run)" in line
+    assert build_lines([SimpleNamespace(result={"build": "5a4ecf5"})], "5a4ecf5") == []
 
 
 class MixedWalkerStudy:
@@ -198,3 +208,30 @@ def test_the_time_left_is_the_mean_of_finished_runs_of_the_same_experiment_or_fa
     assert left_text(None) == "" and left_text(time_left([], finished, 1)) == ""
     assert left_text(1000.0) == "; about 17 min of runs left"
     assert left_text(9000.0) == "; about 2.5 h of runs left"
+
+
+def test_the_status_counts_each_experiments_runs_and_estimates_the_rest_from_the_finished():
+    from types import SimpleNamespace
+    from reproduction.runs import status_lines
+    standard = SimpleNamespace(name="chemotaxis_standard", family="chemotaxis")
+    literal = SimpleNamespace(name="chemotaxis_literal", family="chemotaxis")
+    specs = [SimpleNamespace(name=f"{e.name}-seed{k}", experiment=e, seed=k) for e in (standard, literal) for k in (1, 2, 3)]
+    states = {"chemotaxis_standard-seed1": "finished", "chemotaxis_standard-seed2": "unfinished",
+              "chemotaxis_standard-seed3": "stale", "chemotaxis_literal-seed1": "finished"}
+
+    class Folders:
+        def state(self, spec):
+            return states.get(spec.name, "absent")
+
+        def seconds(self, spec):
+            return {"chemotaxis_standard-seed1": 600.0, "chemotaxis_literal-seed1": 1800.0}[spec.name]
+
+        def progress(self, spec):
+            return 12500, 48000
+
+    lines = status_lines(Folders(), specs, jobs=1)
+    assert lines[0] == ("chemotaxis_standard: 1 of 3 finished; under way: seed 2 at 12,500 of 48,000 trials; "
+                        "1 to start again (another config or body)")
+    assert lines[1] == "chemotaxis_literal: 1 of 3 finished; 2 to start"
+    # Left: two standard runs at 600 s and two literal runs at 1,800 s, one at a time: 4,800 s.
+    assert lines[2].startswith("2 of 6 runs finished; about 1.3 h of runs left, 1 at a time")
