@@ -12,6 +12,7 @@
 #include "evodyn/run/checkpoint.hpp"
 #include "evodyn/run/evolution_run.hpp"
 #include "evodyn/run/run_folder.hpp"
+#include "evodyn/run/run_lock.hpp"
 #include "evodyn/run/run_outputs.hpp"
 #include "evodyn/run/start_genome.hpp"
 
@@ -311,6 +312,9 @@ RunSummary start_run(const Config& config, const fs::path& dir, TaskCatalog cata
   std::error_code error;
   fs::create_directories(dir, error);
   if (error) throw Error(dir.string() + ": cannot create the run folder: " + error.message());
+  const RunFolderLock held(dir);
+  // A second start that got here first has written its files: this one must not mix with them.
+  if (fs::exists(dir / "config.toml", error)) check_new_run_folder(dir);
   // The run's own copy of where it started: the file named may change or go after the run began.
   if (from_genome) write_file_atomically(dir / "from.json", from_text);
   run.write_initial_files();
@@ -319,6 +323,9 @@ RunSummary start_run(const Config& config, const fs::path& dir, TaskCatalog cata
 
 RunSummary resume_run(const fs::path& dir, TaskCatalog catalog, const RunOptions& options) {
   const fs::path source = dir / "checkpoint.json";
+  if (const Checkpoint seen = read_checkpoint(source); seen.finished) return summary_of_finished(seen, dir, source);
+  const RunFolderLock held(dir);
+  // Read again while held: a process that has just let the folder go may have moved the run on.
   const Checkpoint checkpoint = read_checkpoint(source);
   if (checkpoint.finished) return summary_of_finished(checkpoint, dir, source);
   const Config config = experiment_from_json(checkpoint.config, source.string(), catalog);
