@@ -166,11 +166,14 @@ def time_left(pending, finished, jobs):
     return total / jobs
 
 
+def amount_text(seconds):
+    return f"{seconds / 3600:.1f} h" if seconds >= 3600 else f"{seconds / 60:.0f} min"
+
+
 def left_text(seconds):
     if not seconds:  # unknown, or nothing left
         return ""
-    amount = f"{seconds / 3600:.1f} h" if seconds >= 3600 else f"{seconds / 60:.0f} min"
-    return f"; about {amount} of runs left"
+    return f"; about {amount_text(seconds)} of runs left"
 
 
 def status_lines(folders, specs, jobs):
@@ -200,7 +203,7 @@ def status_lines(folders, specs, jobs):
         lines.append(f"{name}: {'; '.join(parts)}")
     done = len(specs) - len(pending)
     left = time_left(pending, finished_seconds, jobs)
-    estimate = (f"about {left_text(left).removeprefix('; about ')}" if left else
+    estimate = (f"about {amount_text(left)} of runs left" if left else
                 "no estimate yet (a family of experiments has no finished run)" if pending else "nothing")
     lines.append(f"{done} of {len(specs)} runs finished; {estimate}, {jobs} at a time "
                  "(each run as long as the finished runs of its experiment took)")

@@ -9,9 +9,12 @@
 
 namespace evodyn {
 
+int resolved_threads(int requested) {
+  return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 void parallel_for(std::size_t count, int threads, const std::function<void(std::size_t)>& job) {
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const std::size_t workers = std::min<std::size_t>(static_cast<std::size_t>(threads), count);
+  const std::size_t workers = std::min<std::size_t>(static_cast<std::size_t>(resolved_threads(threads)), count);
   if (workers <= 1) {
     for (std::size_t i = 0; i < count; ++i) job(i);
     return;

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <thread>
 
+#include "evodyn/base/parallel_for.hpp"
 #include "evodyn/base/stop_request.hpp"
 
 namespace evodyn {
@@ -134,7 +135,7 @@ class ThreadedEvaluator final : public Evaluator {
 }  // namespace
 
 std::unique_ptr<Evaluator> make_evaluator(TaskModelPtr model, int threads) {
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = resolved_threads(threads);
   if (threads == 1) return std::make_unique<SerialEvaluator>(std::move(model));
   return std::make_unique<ThreadedEvaluator>(std::move(model), threads);
 }

@@ -313,8 +313,7 @@ RunSummary start_run(const Config& config, const fs::path& dir, TaskCatalog cata
   fs::create_directories(dir, error);
   if (error) throw Error(dir.string() + ": cannot create the run folder: " + error.message());
   const RunFolderLock held(dir);
-  // A second start that got here first has written its files: this one must not mix with them.
-  if (fs::exists(dir / "config.toml", error)) check_new_run_folder(dir);
+  check_new_run_folder(dir);  // again, held: a second start that got here first must not be mixed with
   // The run's own copy of where it started: the file named may change or go after the run began.
   if (from_genome) write_file_atomically(dir / "from.json", from_text);
   run.write_initial_files();

@@ -22,6 +22,13 @@ std::string holder_of(int fd) {
   return pid;
 }
 
+// Best effort: the id only names the holder in a refused process's message; the hold works without it.
+void name_holder(int fd) {
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(fd, 0) != 0) return;
+  if (::pwrite(fd, pid.data(), pid.size(), 0) < 0) return;
+}
+
 }  // namespace
 
 RunFolderLock::RunFolderLock(const std::filesystem::path& dir) {
@@ -37,9 +44,7 @@ RunFolderLock::RunFolderLock(const std::filesystem::path& dir) {
     throw Error(dir.string() + ": another evodyn is running this run (process " + (pid.empty() ? "unknown" : pid) +
                 "); wait for it to end or stop it, then continue with --resume " + dir.string());
   }
-  // The id only names the holder in a refused process's message: the hold works without it.
-  const std::string pid = std::to_string(::getpid()) + "\n";
-  if (::ftruncate(fd_, 0) == 0) [[maybe_unused]] const ssize_t written = ::pwrite(fd_, pid.data(), pid.size(), 0);
+  name_holder(fd_);
 }
 
 RunFolderLock::~RunFolderLock() {

@@ -7,6 +7,9 @@
 
 namespace evodyn {
 
+// A thread count as the options take it: <= 0 means one per hardware core.
+int resolved_threads(int requested);
+
 // threads <= 0: one per hardware core; 1: on the calling thread. Jobs are handed out in order;
 // once one throws, no new job starts, and after the running ones end the exception of the
 // lowest-numbered job that threw is rethrown (the one a single thread would have met first).
