@@ -166,14 +166,19 @@ def population_size(study):
                        ["population_convergence.png"])
     count = {name: sum(map(premature, runs)) for name, runs in arms}
     share = {name: count[name] / len(runs) for name, runs in arms}
+    unsolved = {name: sum(not solved(r) for r in runs) for name, runs in arms}
     numbers += ["", f"Premature convergence: {rate_text(count[SMALL_POPULATION], len(arms[0][1]))} of the population-100 "
-                    f"runs, {rate_text(count[STANDARD], len(arms[1][1]))} of the population-500 runs."]
+                    f"runs, {rate_text(count[STANDARD], len(arms[1][1]))} of the population-500 runs. Ending at a "
+                    f"nonsolution however the run stopped (not part of the rule): {unsolved[SMALL_POPULATION]} of "
+                    f"{len(arms[0][1])} and {unsolved[STANDARD]} of {len(arms[1][1])}."]
     more_common = share[SMALL_POPULATION] > share[STANDARD]
     small_solves = any(map(solved, study.runs(SMALL_POPULATION)))
     verdict = REPRODUCED if more_common and small_solves else PARTLY if more_common or small_solves else NOT
-    why = {REPRODUCED: "population 100 converges prematurely more often than 500, and some population-100 run solves the task",
-           PARTLY: "only one holds: population 100 converges prematurely more often, or some population-100 run solves it",
-           NOT: "population 100 neither converges prematurely more often nor solves the task"}[verdict]
+    convergence = ("population 100 converges prematurely more often than 500" if more_common
+                   else "population 100 converges prematurely no more often than 500")
+    solution = "some population-100 run solves the task" if small_solves else "no population-100 run solves the task"
+    held, failed = (convergence, solution) if more_common else (solution, convergence)
+    why = f"{held}, but {failed}" if verdict == PARTLY else f"{convergence}, and {solution}"
     why += (f": premature in {rate_text(count[SMALL_POPULATION], len(arms[0][1]))} runs at population 100, "
             f"{rate_text(count[STANDARD], len(arms[1][1]))} at 500")
     return Finding(verdict, why + ".", numbers, ["population_convergence.png"])

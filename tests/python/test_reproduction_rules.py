@@ -235,3 +235,44 @@ def test_the_status_counts_each_experiments_runs_and_estimates_the_rest_from_the
     assert lines[1] == "chemotaxis_literal: 1 of 3 finished; 2 to start"
     # Left: two standard runs at 600 s and two literal runs at 1,800 s, one at a time: 4,800 s.
     assert lines[2].startswith("2 of 6 runs finished; about 1.3 h of runs left, 1 at a time")
+
+
+class PopulationStudy:
+    """Chemotaxis runs at population 100 and 500, each given as (re-scored best, stop reason)."""
+
+    def __init__(self, small, standard):
+        from types import SimpleNamespace
+        from reproduction.claims_evaluation import SMALL_POPULATION, STANDARD
+
+        def runs(name, population, outcomes):
+            return [SimpleNamespace(name=f"{name}-seed{k + 1}", config={"ga.population_size": population},
+                                    result={"rescored": best, "stop_reason": stop, "generations": 10})
+                    for k, (best, stop) in enumerate(outcomes)]
+        self.arms = {SMALL_POPULATION: runs(SMALL_POPULATION, 100, small), STANDARD: runs(STANDARD, 500, standard)}
+
+    def runs(self, experiment):
+        return self.arms[experiment]
+
+    def figure(self, name):
+        return name
+
+
+def test_premature_convergence_counts_runs_stopped_by_convergence_at_a_nonsolution(monkeypatch):
+    from reproduction import claims_evaluation
+    monkeypatch.setattr(claims_evaluation.figures, "save", lambda *args, **kwargs: None)
+    solved, budget = (10.0, "trial budget spent"), (2000.0, "trial budget spent")
+    converged = (5000.0, "population converged (bias 0.99)")
+    judged = lambda small, standard: claims_evaluation.population_size(PopulationStudy(small, standard))
+
+    both = judged([solved, converged], [solved, solved])
+    assert both.verdict == REPRODUCED and "premature in 1 of 2" in both.why
+    # A nonsolution at the end of the budget is not premature convergence, but the report counts it.
+    budget_only = judged([solved, budget], [solved])
+    assert budget_only.verdict == PARTLY
+    assert budget_only.why.startswith("some population-100 run solves the task, but population 100 converges "
+                                      "prematurely no more often than 500")
+    assert any("1 of 2 and 0 of 1" in line for line in budget_only.numbers)
+    never_solves = judged([converged], [solved])
+    assert never_solves.verdict == PARTLY and never_solves.why.startswith(
+        "population 100 converges prematurely more often than 500, but no population-100 run solves the task")
+    assert judged([budget], [solved]).verdict == NOT
