@@ -63,7 +63,7 @@ def regimes(sweep, close):
 def mode_panel(title, sweep):
     colours = {MODES[0]: "#d62728", MODES[1]: "#1f77b4", MODES[2]: "#2ca02c", MODES[3]: "#7f7f7f", MODES[4]: "#000000"}
     panel = Panel(title=title, xlabel="log10 intensity, left sensor", ylabel="log10 intensity, right sensor",
-                          square=True, xrange=(-5.5, 0.5), yrange=(-5.5, 0.5), key="outside right")
+                          square=True, xrange=(-5.5, 0.5), yrange=(-5.5, 0.5), key="outside right top vertical")
     for mode in MODES:
         cells = [decades(c) for c in sweep["clamps"] if mode_of(c) == mode]
         if cells:
@@ -95,7 +95,7 @@ def clamped_modes(study):
     numbers += ["", f"{sum(full)} of {len(full)} agents show all three modes; {sum(two)} show at least two."]
     _, r, sweep = best
     figures.save(study.figure("fig3_clamped_modes.png"),
-                 [mode_panel(f"{r.name}: the network's mode with its sensors clamped", sweep)], width=640, row_height=460)
+                 [mode_panel(f"{r.name}: modes with sensors clamped", sweep)], width=760, row_height=460)
     verdict = REPRODUCED if any(full) else PARTLY if any(two) else NOT
     why = {REPRODUCED: "some agent oscillates with a bias under small, nearly equal inputs, turns steadily when they "
                        "differ widely and runs straight when both are large",
