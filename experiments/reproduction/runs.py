@@ -214,7 +214,9 @@ def run_all(folders, specs, jobs, say):
     """Runs the specs, `jobs` at a time; a run that needs another run's result waits for it."""
     needs = {s.name: {d.name for d in specs if s.experiment.leg_controller_from == d.experiment.name} for s in specs}
     done, failed, pending = set(), {}, list(specs)
-    finished_seconds = []  # (experiment, its evolution's seconds) per finished run: what is left
+    # Runs finished before this invocation cost nothing now, but their times say what the rest will take.
+    to_run = {s.name for s in specs if folders.state(s) != "finished"}
+    finished_seconds = [(s.experiment, folders.seconds(s)) for s in specs if s.name not in to_run]
     total, counter = len(specs), 0
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
         running = {}
@@ -238,8 +240,11 @@ def run_all(folders, specs, jobs, say):
                 try:
                     what, seconds = future.result()
                     done.add(spec.name)
-                    finished_seconds.append((spec.experiment, folders.seconds(spec)))
-                    left = left_text(time_left(pending + list(running.values()), finished_seconds, jobs))
+                    if spec.name in to_run:
+                        finished_seconds.append((spec.experiment, folders.seconds(spec)))
+                        to_run.discard(spec.name)
+                    left = left_text(time_left([s for s in pending + list(running.values()) if s.name in to_run],
+                                               finished_seconds, jobs))
                     say(f"[{counter}/{total}] {spec.name}: {what} ({seconds:.0f} s){left}")
                 except EvodynError as e:
                     failed[spec.name] = str(e)

@@ -237,6 +237,37 @@ def test_the_status_counts_each_experiments_runs_and_estimates_the_rest_from_the
     assert lines[2].startswith("2 of 6 runs finished; about 1.3 h of runs left, 1 at a time")
 
 
+def test_a_run_of_the_plan_counts_only_the_runs_still_to_evolve_in_its_time_left():
+    from types import SimpleNamespace
+    from reproduction.runs import run_all
+    walker = SimpleNamespace(name="walker_mixed", family="walker", leg_controller_from=None)
+    specs = [SimpleNamespace(name=f"walker_mixed-seed{k}", experiment=walker, seed=k) for k in (1, 2, 3, 4)]
+    seconds = {"walker_mixed-seed1": 600.0, "walker_mixed-seed2": 1800.0, "walker_mixed-seed3": 1200.0,
+               "walker_mixed-seed4": 1200.0}
+    finished = {"walker_mixed-seed1", "walker_mixed-seed2"}
+
+    class Folders:
+        def state(self, spec):
+            return "finished" if spec.name in finished else "absent"
+
+        def seconds(self, spec):
+            return seconds[spec.name]
+
+        def bring_up_to_date(self, spec):
+            if spec.name in finished:
+                return "reused"
+            finished.add(spec.name)
+            return "started"
+
+    said = []
+    assert run_all(Folders(), specs, 1, said.append) == {}
+    # Two runs left after the reused ones, each as long as the mean of the two finished: 2 x 1,200 s.
+    assert said[0].startswith("[1/4] walker_mixed-seed1: reused") and said[0].endswith("about 40 min of runs left")
+    assert said[1].endswith("about 40 min of runs left")
+    assert said[2].startswith("[3/4] walker_mixed-seed3: started") and said[2].endswith("about 20 min of runs left")
+    assert "left" not in said[3]
+
+
 class PopulationStudy:
     """Chemotaxis runs at population 100 and 500, each given as (re-scored best, stop reason)."""
 
