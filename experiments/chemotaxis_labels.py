@@ -6,18 +6,20 @@ irregular) and its approach far from it (klinotaxis, tropotaxis, other) by numer
 (include/evodyn/analysis/chemotaxis_behavior.hpp). Tests pin each rule's boundaries on drawn
 paths; this checks the rules against what a person sees in real replays.
 
-    python3 experiments/chemotaxis_labels.py sheets   # draws the trials, without the classifier's verdicts
-    (label each trial by eye in docs/labels/chemotaxis_trials.csv)
-    python3 experiments/chemotaxis_labels.py compare  # the classifier against the labels
+    python3 experiments/chemotaxis_labels.py sheets [--labels FILE]   # draws the trials, without the classifier's verdicts
+    (label each trial by eye in FILE)
+    python3 experiments/chemotaxis_labels.py compare [--labels FILE]  # the classifier against the labels
 
-`sheets` plays TRIALS random starts (seed SEED, twice the task's T, as the analysis plays them) of
-each agent in docs/labels/chemotaxis_trials.csv's agent list and draws, per trial, the whole path and
-a view of 70 px around the patch, numbered, into runs/chemotaxis-labels/sheet-K.png. The labeller
-sees nothing the classifier computes. `compare` runs `evodyn analyze behavior` on the same starts
-and writes the agreement, label by label, to runs/chemotaxis-labels/agreement.md.
+FILE (default docs/labels/chemotaxis_trials.csv) lists each agent's genome once per trial to label.
+`sheets` plays that many random starts (seed SEED, twice the agent's T, as the analysis plays them)
+of each agent and draws, per trial, the whole path and a view of 70 px around the patch, numbered,
+into runs/chemotaxis-labels/<FILE's name>/sheet-K.png. The labeller sees nothing the classifier
+computes. `compare` runs `evodyn analyze behavior` on the same starts and writes the agreement,
+label by label, to agreement.md beside the sheets.
 """
 import argparse
 import csv
+import json
 import sys
 from collections import Counter
 from pathlib import Path
@@ -30,42 +32,46 @@ from reproduction.runs import Evodyn  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
 LABELS = REPO / "docs/labels/chemotaxis_trials.csv"
-OUT = REPO / "runs/chemotaxis-labels"
-TRIALS, SEED, DURATION, ZOOM, PER_SHEET = 3, 4000, 200.0, 70, 6
-COLUMNS = ["agent", "trial", "near_patch", "far_approach", "note"]
+SEED, ZOOM, PER_SHEET = 4000, 70, 6
 
 
-def read_labels():
-    with open(LABELS, newline="") as f:
+def read_labels(path):
+    with open(path, newline="") as f:
         return list(csv.DictReader(f))
 
 
-def agents(rows):
-    return list(dict.fromkeys(r["agent"] for r in rows))
+def trials_of(rows):
+    """Each agent, in the file's order, with its number of trials to label."""
+    return Counter(r["agent"] for r in rows)
 
 
-def sheets(evodyn):
+def replay_duration(agent):
+    """Twice the agent's own T, as `evodyn analyze behavior` plays it."""
+    return 2 * json.loads((REPO / agent).read_text())["config"]["task.duration"]
+
+
+def sheets(evodyn, rows, out_dir):
     half = measures.model_numeric(REPO, "chemotaxis.xml", "arena_half_width")
     patch = measures.model_numeric(REPO, "chemotaxis.xml", "patch_radius")
     panels, number = [], 0
-    for agent in agents(read_labels()):
-        out = OUT / "replays" / agent.replace("/", "_")
-        trials = measures.chemotaxis_replay(evodyn, REPO / agent, out, random_starts=TRIALS, duration=DURATION, seed=SEED)
+    for agent, count in trials_of(rows).items():
+        out = out_dir / "replays" / agent.replace("/", "_")
+        trials = measures.chemotaxis_replay(evodyn, REPO / agent, out, random_starts=count,
+                                            duration=replay_duration(agent), seed=SEED)
         for k in sorted(trials):
             number += 1
             panels.append(figures.path_panel(f"{number}: {agent} trial {k}", [trials[k]], half, patch))
             panels.append(figures.path_panel(f"{number}: near the patch", [trials[k]], half, patch, zoom=ZOOM))
     per = 2 * PER_SHEET
     for s in range(0, len(panels), per):
-        figures.save(OUT / f"sheet-{s // per + 1}.png", panels[s:s + per], columns=4, width=1600, row_height=400)
-    print(f"{number} trials drawn in {OUT}/sheet-*.png")
+        figures.save(out_dir / f"sheet-{s // per + 1}.png", panels[s:s + per], columns=4, width=1600, row_height=400)
+    print(f"{number} trials drawn in {out_dir}/sheet-*.png")
 
 
-def compare(evodyn):
-    rows = read_labels()
+def compare(evodyn, rows, out_dir):
     verdicts = {}
-    for agent in agents(rows):
-        b = evodyn.json("analyze", "behavior", "--genome", REPO / agent, "--starts", TRIALS, "--seed", SEED)
+    for agent, count in trials_of(rows).items():
+        b = evodyn.json("analyze", "behavior", "--genome", REPO / agent, "--starts", count, "--seed", SEED)
         for k, t in enumerate(b["trials"]):
             verdicts[(agent, k)] = (t["near_patch"]["class"], t["approach"]["far"]["class"])
     lines = []
@@ -80,17 +86,19 @@ def compare(evodyn):
                          f"{verdicts[(r['agent'], int(r['trial']))][index]} by the classifier)"
                          for r in rows if r[field] and r[field] != verdicts[(r["agent"], int(r["trial"]))][index]]
         lines += ["Disagreements: " + ("; ".join(disagreements) if disagreements else "none") + ".", ""]
-    write_atomically(OUT / "agreement.md", "\n".join(lines))
+    write_atomically(out_dir / "agreement.md", "\n".join(lines))
     print("\n".join(lines))
 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("mode", choices=["sheets", "compare"])
+    p.add_argument("--labels", type=Path, default=LABELS, help="the trials to label (default: %(default)s)")
     p.add_argument("--evodyn", default="build/bin/evodyn")
     a = p.parse_args()
-    OUT.mkdir(parents=True, exist_ok=True)
-    (sheets if a.mode == "sheets" else compare)(Evodyn(a.evodyn, REPO))
+    out_dir = REPO / "runs/chemotaxis-labels" / a.labels.stem
+    out_dir.mkdir(parents=True, exist_ok=True)
+    (sheets if a.mode == "sheets" else compare)(Evodyn(a.evodyn, REPO), read_labels(a.labels), out_dir)
 
 
 if __name__ == "__main__":
