@@ -68,24 +68,46 @@ def sheets(evodyn, rows, out_dir):
     print(f"{number} trials drawn in {out_dir}/sheet-*.png")
 
 
+def switches(far, near):
+    """Claim 3's pattern: klinotaxis far from the patch, tropotaxis near it."""
+    return "yes" if (far, near) == ("klinotaxis", "tropotaxis") else "no"
+
+
+def classified(trial):
+    """The classifier's calls on one trial, by label column."""
+    far, near = trial["approach"]["far"]["class"], trial["approach"]["near"]["class"]
+    return {"near_patch": trial["near_patch"]["class"], "far_approach": far, "near_approach": near,
+            "switch": switches(far, near)}
+
+
+def labelled(row):
+    """The labeller's calls on one trial; the switch where both approaches are labelled."""
+    calls = {field: row.get(field) or "" for field in ("near_patch", "far_approach", "near_approach")}
+    both = calls["far_approach"] and calls["near_approach"]
+    calls["switch"] = switches(calls["far_approach"], calls["near_approach"]) if both else ""
+    return calls
+
+
 def compare(evodyn, rows, out_dir):
     verdicts = {}
     for agent, count in trials_of(rows).items():
         b = evodyn.json("analyze", "behavior", "--genome", REPO / agent, "--starts", count, "--seed", SEED)
         for k, t in enumerate(b["trials"]):
-            verdicts[(agent, k)] = (t["near_patch"]["class"], t["approach"]["far"]["class"])
+            verdicts[(agent, k)] = classified(t)
     lines = []
-    for field, index in (("near_patch", 0), ("far_approach", 1)):
-        pairs = [(r[field], verdicts[(r["agent"], int(r["trial"]))][index]) for r in rows if r[field]]
-        agree = sum(a == b for a, b in pairs)
-        lines += [f"## {field.replace('_', ' ')}: the classifier agrees on {agree} of {len(pairs)} trials", "",
+    for field in ("near_patch", "far_approach", "near_approach", "switch"):
+        calls = [(r, labelled(r)[field], verdicts[(r["agent"], int(r["trial"]))][field]) for r in rows]
+        calls = [(r, eye, rule) for r, eye, rule in calls if eye]
+        if not calls:
+            continue
+        title = "klinotaxis far, tropotaxis near (claim 3)" if field == "switch" else field.replace("_", " ")
+        agree = sum(eye == rule for _, eye, rule in calls)
+        lines += [f"## {title}: the classifier agrees on {agree} of {len(calls)} trials", "",
                   "| label by eye | classifier | trials |", "|---|---|---|"]
-        lines += [f"| {a} | {b} | {n} |" for (a, b), n in sorted(Counter(pairs).items())]
-        lines += [""]
-        disagreements = [f"{r['agent']} trial {r['trial']} ({r[field]} by eye, "
-                         f"{verdicts[(r['agent'], int(r['trial']))][index]} by the classifier)"
-                         for r in rows if r[field] and r[field] != verdicts[(r["agent"], int(r["trial"]))][index]]
-        lines += ["Disagreements: " + ("; ".join(disagreements) if disagreements else "none") + ".", ""]
+        lines += [f"| {a} | {b} | {n} |" for (a, b), n in sorted(Counter((e, c) for _, e, c in calls).items())]
+        disagreements = [f"{r['agent']} trial {r['trial']} ({eye} by eye, {rule} by the classifier)"
+                         for r, eye, rule in calls if eye != rule]
+        lines += ["", "Disagreements: " + ("; ".join(disagreements) if disagreements else "none") + ".", ""]
     write_atomically(out_dir / "agreement.md", "\n".join(lines))
     print("\n".join(lines))
 

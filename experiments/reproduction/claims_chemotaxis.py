@@ -176,7 +176,9 @@ CLAIMS = [
           "agent moved from side to side ... This behavior is similar to klinotaxis ... Near the food patch, these "
           "oscillations ceased and the agent exhibited the more common tropotaxis",
           f"Reproduced if at least two bilateral agents switch from klinotaxis to tropotaxis on at least "
-          f"{SWITCHING:.0%} of {STARTS} random starts; partly if one; otherwise not.", (STANDARD,), klinotaxis),
+          f"{SWITCHING:.0%} of {STARTS} random starts; partly if one; otherwise not. (The classes are `evodyn analyze "
+          "behavior`'s; docs/BEHAVIOR_LABELS.md checks them against labels by eye, and finds that the approach rule "
+          "does not see slow, wide swings.)", (STANDARD,), klinotaxis),
     Claim("Single-sensor agents move in loops whose radius shrinks as the signal grows", SECTION,
           "we found that the best solution was to move in large loops throughout the environment, decreasing the "
           "radius of the loop as the strength of the chemical signal increases and eventually coming to a stop when "
