@@ -3,6 +3,8 @@
 // layer they call.
 #include <pybind11/stl.h>
 
+#include <map>
+
 #include "bindings.hpp"
 #include "evodyn/analysis/behavior_report.hpp"
 #include "evodyn/analysis/gait_walks.hpp"
@@ -48,11 +50,12 @@ void bind_analysis(py::module_& m) {
   m.def(
       "analyze_behavior",
       [](const Genome& genome, int starts, std::uint64_t seed, std::vector<std::vector<double>> explicit_starts,
-         const py::dict& overrides) {
+         const py::dict& overrides, const std::map<std::string, double>& criteria) {
         for (const auto& start : explicit_starts)
           if (start.size() != 3) throw py::value_error("each start is [x, y, heading in degrees]");
         BehaviorRequest request{.random_starts = starts, .seed = seed, .explicit_starts = std::move(explicit_starts),
-                                .overrides = applying(assignments(overrides))};
+                                .overrides = applying(assignments(overrides)),
+                                .criteria = {criteria.begin(), criteria.end()}};
         nlohmann::json report;
         {
           py::gil_scoped_release playing;
@@ -62,7 +65,9 @@ void bind_analysis(py::module_& m) {
       },
       py::arg("genome"), py::kw_only(), py::arg("starts") = 0, py::arg("seed") = 1,
       py::arg("explicit_starts") = std::vector<std::vector<double>>{}, py::arg("overrides") = py::dict(),
-      "What `evodyn analyze behavior --json` prints: chemotaxis success, near-patch class, approach strategy");
+      py::arg("criteria") = std::map<std::string, double>{},
+      "What `evodyn analyze behavior --json` prints: chemotaxis success, near-patch class, approach strategy; "
+      "criteria sets the classifier's thresholds by name, as --criterion does");
 
   m.def(
       "scripted_gait",

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "evodyn/analysis/chemotaxis_behavior.hpp"
+#include "evodyn/base/error.hpp"
 #include "support/synthetic_paths.hpp"
 
 namespace evodyn {
@@ -115,13 +116,13 @@ TEST(NearPatchBoundary, PatrolNeedsTwoCrossingsIntoThePatch) {
 
 // Far from the patch (x = 200), heading +y, so the patch lies to the agent's left: a turn rate
 // of bias + amplitude sin(2 pi t / period), for 200 time units.
-ApproachBehavior approach(double bias, double amplitude, double period) {
+ApproachBehavior approach(double bias, double amplitude, double period, const BehaviorCriteria& criteria = kCriteria) {
   ChemotaxisTrace t = path_trace(std::vector<double>(2000, 200.0), std::vector<double>(2000, 0.0));
   for (std::size_t i = 0; i < t.time.size(); ++i) {
     t.heading[i] = std::numbers::pi / 2;
     t.turn_rate[i] = bias + amplitude * std::sin(2 * std::numbers::pi * t.time[i] / period);
   }
-  return classify_approach(t, test_arena(), 0, t.time.size(), kCriteria);
+  return classify_approach(t, test_arena(), 0, t.time.size(), criteria);
 }
 
 // Two reversals per period: the boundary rate 0.2 falls at a period of 10.
@@ -150,6 +151,32 @@ TEST(ApproachBoundary, TheBiasTowardThePatchMustBePositive) {
   EXPECT_EQ(away.label, "other");
   EXPECT_EQ(approach(0.05, 0.0, 4.0).label, "tropotaxis");
   EXPECT_EQ(approach(-0.05, 0.0, 4.0).label, "other");
+}
+
+// The thresholds a user sets by name (`analyze behavior --criterion`) are the ones classify_approach reads.
+TEST(BehaviorCriteriaByName, SetTheFieldTheClassifierReads) {
+  BehaviorCriteria slower = kCriteria;
+  set_behavior_criterion(slower, "klinotaxis_reversal_rate", 0.15);
+  EXPECT_EQ(approach(0.5, 2.0, 11.0).label, "tropotaxis");           // 0.18 reversals per time unit
+  EXPECT_EQ(approach(0.5, 2.0, 11.0, slower).label, "klinotaxis");
+  BehaviorCriteria gentler = kCriteria;
+  set_behavior_criterion(gentler, "reversal_turn_rate", 0.2);
+  EXPECT_EQ(approach(0.5, 0.8, 4.0).label, "tropotaxis");            // dips to -0.3: not past -0.4
+  EXPECT_EQ(approach(0.5, 0.8, 4.0, gentler).label, "klinotaxis");   // but past -0.2
+  for (const auto& name : behavior_criterion_names()) {
+    BehaviorCriteria c;
+    set_behavior_criterion(c, name, 7.5);
+    EXPECT_EQ(behavior_criterion(c, name), 7.5) << name;
+  }
+  EXPECT_EQ(behavior_criterion_names().size(), 6u);  // every field but the task's success_radius
+}
+
+TEST(BehaviorCriteriaByName, RefuseAnUnknownNameAndANonPositiveValue) {
+  BehaviorCriteria c;
+  EXPECT_THROW(set_behavior_criterion(c, "success_radius", 10.0), Error);
+  EXPECT_THROW(set_behavior_criterion(c, "far_distance", 0.0), Error);
+  EXPECT_THROW(set_behavior_criterion(c, "far_distance", std::nan("")), Error);
+  EXPECT_EQ(c.far_distance, BehaviorCriteria{}.far_distance);
 }
 
 }  // namespace

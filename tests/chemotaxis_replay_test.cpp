@@ -2,12 +2,17 @@
 // renderer, the report scripts and the acceptance experiment read.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <unistd.h>
 
+#include "evodyn/analysis/chemotaxis_behavior.hpp"
 #include "evodyn/base/read_file.hpp"
 #include "evodyn/io/atomic_file.hpp"
 #include "evodyn/io/plot.hpp"
@@ -88,6 +93,27 @@ TEST_F(ChemotaxisReplay, BehaviorAnalysisReportsTheSuccessFraction) {
   EXPECT_LE(fraction, 1.0);
   EXPECT_EQ(report["within_radius"].get<double>(), 20.0);
   EXPECT_TRUE(report["trials"][0]["near_patch"]["class"].is_string());
+  EXPECT_EQ(report["criteria"]["reversal_turn_rate"].get<double>(), BehaviorCriteria{}.reversal_turn_rate);
+}
+
+TEST_F(ChemotaxisReplay, BehaviorCriteriaAreSetByNameAndABadOneIsOneLine) {
+  const auto analysis = run({"analyze", "behavior", "--json", "--starts", "2", "--genome", genome_path_.string(),
+                             "--criterion", "klinotaxis_reversal_rate=0.05", "--criterion", "far_distance=120"});
+  ASSERT_EQ(analysis.status, 0) << analysis.err;
+  const auto criteria = nlohmann::json::parse(analysis.out)["criteria"];
+  EXPECT_EQ(criteria["klinotaxis_reversal_rate"].get<double>(), 0.05);
+  EXPECT_EQ(criteria["far_distance"].get<double>(), 120.0);
+  for (const auto& [bad, says] : std::vector<std::pair<std::string, std::string>>{
+           {"speed=1", "unknown behaviour criterion 'speed'"},
+           {"far_distance=0", "far_distance must be a positive number"},
+           {"far_distance", "expected NAME=NUMBER"},
+           {"far_distance=80px", "expected NAME=NUMBER"}}) {
+    const auto refused = run({"analyze", "behavior", "--starts", "1", "--genome", genome_path_.string(),
+                              "--criterion", bad});
+    EXPECT_NE(refused.status, 0) << bad;
+    EXPECT_NE(refused.err.find(says), std::string::npos) << refused.err;
+    EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+  }
 }
 
 }  // namespace

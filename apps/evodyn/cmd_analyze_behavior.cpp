@@ -4,11 +4,32 @@
 #include <iomanip>
 #include <iostream>
 #include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "command.hpp"
 #include "evodyn/analysis/behavior_report.hpp"
+#include "evodyn/base/error.hpp"
 
 namespace evodyn::cli {
+namespace {
+
+std::pair<std::string, double> criterion_assignment(const std::string& assignment) {
+  const auto equals = assignment.find('=');
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    if (equals != std::string::npos) value = std::stod(assignment.substr(equals + 1), &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (equals == std::string::npos || equals == 0 || used == 0 || equals + 1 + used != assignment.size())
+    throw Error("--criterion " + assignment + ": expected NAME=NUMBER");
+  return {assignment.substr(0, equals), value};
+}
+
+}  // namespace
 
 Command analyze_behavior_command() {
   return {"analyze behavior", "Chemotaxis: success, remains at 2T, near-patch class, klinotaxis vs tropotaxis", [](CLI::App& app) {
@@ -17,6 +38,7 @@ Command analyze_behavior_command() {
     int starts = 0;
     std::uint64_t seed = 1;
     std::vector<std::vector<double>> explicit_starts;
+    std::vector<std::string> criteria;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
@@ -26,12 +48,18 @@ Command analyze_behavior_command() {
   app.add_option("--start", o->explicit_starts, "An explicit start X,Y,HEADING (px, px, degrees; repeatable)")
       ->delimiter(',')
       ->expected(3);
+  app.add_option("--criterion", o->criteria,
+                 "Set a classifier threshold: NAME=VALUE (repeatable; names in "
+                 "include/evodyn/analysis/chemotaxis_behavior.hpp, e.g. reversal_turn_rate=0.15)");
   app.add_flag("--json", o->json, "Print JSON");
   return CommandRun([o] {
+    std::vector<std::pair<std::string, double>> thresholds;
+    for (const auto& assignment : o->criteria) thresholds.push_back(criterion_assignment(assignment));
     const BehaviorReport analysis =
         analyze_behavior(o->genome.read(), o->genome.path,
                          {.random_starts = o->starts, .seed = o->seed, .explicit_starts = o->explicit_starts,
-                          .overrides = [o](Config& config) { o->genome.apply_overrides(config); }});
+                          .overrides = [o](Config& config) { o->genome.apply_overrides(config); },
+                          .criteria = thresholds});
     const nlohmann::json& report = analysis.json;
     const BehaviorCriteria& criteria = analysis.criteria;
     if (o->json) {

@@ -26,6 +26,12 @@ nlohmann::json trial_json(const TrialBehavior& t) {
           {"approach", {{"far", approach_json(t.far)}, {"near", approach_json(t.near)}}}};
 }
 
+nlohmann::json criteria_json(const BehaviorCriteria& c) {
+  nlohmann::json named = nlohmann::json::object();
+  for (const auto& name : behavior_criterion_names()) named[name] = behavior_criterion(c, name);
+  return named;
+}
+
 nlohmann::json summarize(const std::vector<TrialBehavior>& trials, const BehaviorCriteria& c) {
   std::map<std::string, int> near, far;
   double squared = 0.0;
@@ -43,6 +49,7 @@ nlohmann::json summarize(const std::vector<TrialBehavior>& trials, const Behavio
   const double n = static_cast<double>(trials.size());
   return {{"trials", list},
           {"within_radius", c.success_radius},
+          {"criteria", criteria_json(c)},
           {"success_fraction", success / n},
           {"remains_fraction", remains / n},
           {"mean_squared_distance", squared / n},
@@ -61,6 +68,7 @@ BehaviorReport analyze_behavior(GenomeRecord genome, const std::string& source, 
   episode.agent().set_parameters(genome.parameters);
   BehaviorReport report;
   report.criteria.success_radius = genome.config.get_double("task.success_radius");
+  for (const auto& [name, value] : request.criteria) set_behavior_criterion(report.criteria, name, value);
   const auto starts = play_starts(model, request.explicit_starts, request.random_starts, request.seed);
   for (std::size_t k = 0; k < starts.size(); ++k) {
     Rng rng = play_rng(request.seed, k);

@@ -1,7 +1,13 @@
+#include "evodyn/analysis/chemotaxis_behavior.hpp"
+
 #include <cmath>
 #include <numbers>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
-#include "evodyn/analysis/chemotaxis_behavior.hpp"
+#include "evodyn/base/error.hpp"
 
 namespace evodyn {
 namespace {
@@ -18,7 +24,45 @@ double patch_bearing(const ChemotaxisTrace& trace, const ChemotaxisArena& arena,
   return std::remainder(toward - trace.heading[i], 2 * std::numbers::pi);
 }
 
+using CriterionField = double BehaviorCriteria::*;
+
+const std::vector<std::pair<std::string, CriterionField>>& named_criteria() {
+  static const std::vector<std::pair<std::string, CriterionField>> fields = {
+      {"stop_speed", &BehaviorCriteria::stop_speed},
+      {"orbit_cv", &BehaviorCriteria::orbit_cv},
+      {"small_circle_radius", &BehaviorCriteria::small_circle_radius},
+      {"far_distance", &BehaviorCriteria::far_distance},
+      {"reversal_turn_rate", &BehaviorCriteria::reversal_turn_rate},
+      {"klinotaxis_reversal_rate", &BehaviorCriteria::klinotaxis_reversal_rate}};
+  return fields;
+}
+
+CriterionField criterion_field(const std::string& name) {
+  for (const auto& [known, field] : named_criteria())
+    if (known == name) return field;
+  std::string known;
+  for (const auto& entry : named_criteria()) known += (known.empty() ? "" : ", ") + entry.first;
+  throw Error("unknown behaviour criterion '" + name + "' (known: " + known + ")");
+}
+
 }  // namespace
+
+std::vector<std::string> behavior_criterion_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : named_criteria()) names.push_back(entry.first);
+  return names;
+}
+
+double behavior_criterion(const BehaviorCriteria& criteria, const std::string& name) {
+  return criteria.*criterion_field(name);
+}
+
+void set_behavior_criterion(BehaviorCriteria& criteria, const std::string& name, double value) {
+  const CriterionField field = criterion_field(name);
+  if (!(value > 0) || !std::isfinite(value))
+    throw Error("behaviour criterion " + name + " must be a positive number, not " + (std::ostringstream() << value).str());
+  criteria.*field = value;
+}
 
 NearPatchBehavior classify_near_patch(const ChemotaxisTrace& trace, const ChemotaxisArena& arena,
                                       const BehaviorCriteria& criteria) {

@@ -34,6 +34,13 @@ def test_behavior_is_the_cli_report(chemotaxis_run):
     report = evodyn.analyze_behavior(genome, starts=3, seed=2, overrides={"task.duration": 8})
     assert report == printed("behavior", "--genome", path, "--starts", 3, "--seed", 2, "--set", "task.duration=8")
     assert len(report["trials"]) == 3
+    thresholds = {"klinotaxis_reversal_rate": 0.05, "far_distance": 120.0}
+    tuned = evodyn.analyze_behavior(genome, starts=3, seed=2, overrides={"task.duration": 8}, criteria=thresholds)
+    assert tuned == printed("behavior", "--genome", path, "--starts", 3, "--seed", 2, "--set", "task.duration=8",
+                            "--criterion", "klinotaxis_reversal_rate=0.05", "--criterion", "far_distance=120")
+    assert tuned["criteria"]["far_distance"] == 120.0
+    with pytest.raises(evodyn.Error, match="unknown behaviour criterion 'speed'"):
+        evodyn.analyze_behavior(genome, criteria={"speed": 1.0})
 
 
 def test_analyses_refuse_a_genome_of_the_other_task(chemotaxis_run, walker_run):

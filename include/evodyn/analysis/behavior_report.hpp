@@ -5,6 +5,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "evodyn/analysis/chemotaxis_behavior.hpp"
@@ -17,12 +18,13 @@ struct BehaviorRequest {
   std::uint64_t seed = 1;                             // of the random starts and neuron states
   std::vector<std::vector<double>> explicit_starts;   // x, y (px), heading (degrees) each
   std::function<void(Config&)> overrides;             // applied to the genome's config (the CLI's --set, --model)
+  std::vector<std::pair<std::string, double>> criteria;  // by name (behavior_criterion_names), in order
 };
 
 struct BehaviorReport {
   std::vector<TrialBehavior> trials;
   BehaviorCriteria criteria;
-  // {"trials": [...], "within_radius", "success_fraction", "remains_fraction",
+  // {"trials": [...], "within_radius", "criteria", "success_fraction", "remains_fraction",
   //  "mean_squared_distance", "near_patch_classes", "far_approach_classes", "klinotaxis_to_tropotaxis"}
   nlohmann::json json;
 };

@@ -44,6 +44,13 @@ struct BehaviorCriteria {
   double klinotaxis_reversal_rate = 0.2;  // reversals per time unit
 };
 
+// The criteria a user may set by name (`evodyn analyze behavior --criterion NAME=VALUE`): every
+// field but success_radius, which is the task's own (task.success_radius).
+std::vector<std::string> behavior_criterion_names();
+double behavior_criterion(const BehaviorCriteria& criteria, const std::string& name);
+// Throws Error naming the criterion when the name is unknown or the value is not positive.
+void set_behavior_criterion(BehaviorCriteria& criteria, const std::string& name, double value);
+
 struct NearPatchBehavior {
   bool arrived = false;
   double arrival_time = 0.0;
