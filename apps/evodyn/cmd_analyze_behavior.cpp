@@ -1,6 +1,6 @@
 // evodyn analyze behavior: how a chemotaxis genome gets to the patch and what it does
 // there, from the task's starts or fresh random ones; see
-// include/evodyn/tasks/chemotaxis_analysis.hpp for the criteria.
+// include/evodyn/analysis/chemotaxis_behavior.hpp for the criteria.
 #include <iomanip>
 #include <iostream>
 #include <numbers>
