@@ -5,6 +5,10 @@ write docs/REPRODUCTION.md (paper scale) or docs/REPRODUCTION-<scale>.md with a 
 
     python3 experiments/reproduce.py --scale quick|paper [--only NAME ...] [--jobs 1] [--evodyn build/bin/evodyn]
     python3 experiments/reproduce.py --scale paper --status      # where the runs stand, and the time left
+    python3 experiments/reproduce.py --scale paper --only 'walker*' --runs-only   # evolve some, report later
+
+Every finished run is archived under experiments/results/<scale>/ (reproduction/archive.py): commit those
+files, and a fresh clone restores the runs from them instead of evolving them again.
 
 Python 3 standard library only; figures through gnuplot.
 """
@@ -49,11 +53,15 @@ def arguments():
     p.add_argument("--evodyn", default="build/bin/evodyn", help="the evodyn binary")
     p.add_argument("--out", type=Path, default=REPO, metavar="DIR",
                    help="where the runs, figures and report go, laid out as in the repository "
-                        "(DIR/experiments/runs/<scale>, DIR/docs/figures/<scale>, DIR/docs/REPRODUCTION*.md); "
+                        "(DIR/experiments/runs/<scale>, DIR/experiments/results/<scale>, DIR/docs/figures/<scale>, "
+                        "DIR/docs/REPRODUCTION*.md); "
                         "default: the repository")
     p.add_argument("--status", action="store_true",
                    help="print which runs are finished, under way and still to start, and how long the rest should "
                         "take; run nothing")
+    p.add_argument("--runs-only", action="store_true",
+                   help="evolve and archive the runs, then stop: no analysis, no figures, no report (a later "
+                        "invocation writes them from the archived runs)")
     p.add_argument("--launcher", default="", metavar="COMMAND",
                    help="start each evolution and scoring as one MPI job, e.g. 'mpirun -n 8 --hostfile hosts' "
                         "(--jobs of them at a time; each rank uses the threads of one run)")
@@ -88,6 +96,21 @@ def assess(claims, study):
     return assessed
 
 
+def write_report(scale, evodyn, folders, runs_repo_dir, out, started):
+    """Analyses every finished run, redraws the figures and writes the report."""
+    figures_dir = out / "docs" / "figures" / scale
+    study = Study(evodyn, folders, scale, runs_repo_dir, figures_dir, folders.runs_dir / "analysis")
+    print("claims:", flush=True)
+    assessed = assess(CLAIMS, study)
+    for stale in figures_dir.glob("*.png"):
+        if stale.name not in study.figures:
+            stale.unlink()
+    report = out / "docs" / ("REPRODUCTION.md" if scale == "paper" else f"REPRODUCTION-{scale}.md")
+    command = f"python3 experiments/reproduce.py --scale {scale}"
+    write_atomically(report, render(study, assessed, commit(), command, time.monotonic() - started))
+    print(f"report: {report}; {time.monotonic() - started:.0f} s", flush=True)
+
+
 def main():
     a, selected = arguments()
     started = time.monotonic()
@@ -108,25 +131,15 @@ def main():
     runs_dir = out / "experiments" / "runs" / a.scale
     runs_repo_dir = str(runs_dir.relative_to(REPO)) if runs_dir.is_relative_to(REPO) else str(runs_dir)
     threads = max(1, (os.cpu_count() or 1) // a.jobs)
-    folders = RunFolders(evodyn, runs_dir, threads)
+    folders = RunFolders(evodyn, runs_dir, threads, out / "experiments" / "results" / a.scale)
     specs = plan.run_specs(a.scale, selected, runs_repo_dir)
     if a.status:
         print("\n".join(status_lines(folders, specs, a.jobs)))
         return
     print(f"{len(specs)} runs at {a.scale} scale, {a.jobs} at a time with {threads} threads each", flush=True)
     failed = run_all(folders, specs, a.jobs, lambda line: print(line, flush=True))
-
-    figures_dir = out / "docs" / "figures" / a.scale
-    study = Study(evodyn, folders, a.scale, runs_repo_dir, figures_dir, runs_dir / "analysis")
-    print("claims:", flush=True)
-    assessed = assess(CLAIMS, study)
-    for stale in figures_dir.glob("*.png"):
-        if stale.name not in study.figures:
-            stale.unlink()
-    report = out / "docs" / ("REPRODUCTION.md" if a.scale == "paper" else f"REPRODUCTION-{a.scale}.md")
-    command = f"python3 experiments/reproduce.py --scale {a.scale}"
-    write_atomically(report, render(study, assessed, commit(), command, time.monotonic() - started))
-    print(f"report: {report}; {time.monotonic() - started:.0f} s", flush=True)
+    if not a.runs_only:
+        write_report(a.scale, evodyn, folders, runs_repo_dir, out, started)
     if failed:
         sys.exit(f"reproduce: {len(failed)} runs failed: {', '.join(failed)}")
 

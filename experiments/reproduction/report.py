@@ -126,7 +126,8 @@ def render(study, assessed, commit, command, wall_seconds):
     out += table(["#", "claim", "verdict"], [(k + 1, c.title, f.verdict) for k, (c, f) in enumerate(assessed)])
     out += ["", "## Budgets and runs", ""] + budget_lines(scale)
     evolution_seconds = sum(r.result["seconds"] for r in runs)
-    out += ["", f"Runs: seeds 1..n per experiment; run folders under experiments/runs/{scale}/. The runs' own "
+    out += ["", f"Runs: seeds 1..n per experiment; run folders under experiments/runs/{scale}/, restored from their "
+                f"archives in experiments/results/{scale}/ where a clone has no folder. The runs' own "
                 f"times (below) sum to {evolution_seconds:.0f} s; this invocation took {wall_seconds:.0f} s of "
                 "wall time (runs reused from earlier invocations cost nothing in it).", ""]
     out += run_lines(study) + ["", "Not run (or not finished) at this scale:", ""] + missing_lines(study)

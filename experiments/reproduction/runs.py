@@ -4,9 +4,12 @@ import json
 import os
 import shutil
 import subprocess
+import sys
 import threading
 import time
 from pathlib import Path
+
+from . import archive
 
 
 class EvodynError(RuntimeError):
@@ -93,13 +96,43 @@ def made_as(evodyn, checkpoint, options):
 
 
 class RunFolders:
-    def __init__(self, evodyn, runs_dir, threads):
+    """The run folders of a plan, and their archives (reproduction/archive.py) in `archive_dir`: a
+    finished run is archived, and an archived run whose folder is missing is restored from it."""
+
+    def __init__(self, evodyn, runs_dir, threads, archive_dir=None):
         self.evodyn = evodyn
         self.runs_dir = Path(runs_dir)
         self.threads = threads
+        self.archive_dir = Path(archive_dir) if archive_dir else None
 
     def folder(self, spec):
         return self.runs_dir / spec.name
+
+    def archive(self, spec):
+        return self.archive_dir / f"{spec.name}.json.xz" if self.archive_dir else None
+
+    def restore_archived(self, spec):
+        archived = self.archive(spec)
+        if self.folder(spec).exists() or not archived or not archived.exists():
+            return
+        try:
+            archive.restore(archived, self.folder(spec))
+        except archive.ArchiveError as e:  # evolved again, and archived anew
+            print(f"reproduce: {e}; the run starts again", file=sys.stderr, flush=True)
+
+    def keep_archived(self, spec):
+        """Archives a finished run unless its archive already holds this very result."""
+        archived = self.archive(spec)
+        checkpoint = json.loads((self.folder(spec) / "checkpoint.json").read_text())
+        if not archived or not checkpoint.get("finished"):
+            return
+        result = (self.folder(spec) / "result.json").read_text()
+        try:
+            if archived.exists() and archive.unpack(archived)["result.json"] == result:
+                return
+        except archive.ArchiveError:
+            pass
+        archive.save(self.folder(spec), archived)
 
     def options(self, spec):
         sets = [a for assignment in spec.assignments for a in ("--set", assignment)]
@@ -107,6 +140,7 @@ class RunFolders:
 
     def state(self, spec):
         """finished, unfinished or absent, for a folder whose config matches; stale otherwise."""
+        self.restore_archived(spec)
         checkpoint = self.folder(spec) / "checkpoint.json"
         if not checkpoint.exists():
             return "absent"
@@ -125,9 +159,11 @@ class RunFolders:
         log = self.runs_dir / f"{spec.name}.log"
         state = self.state(spec)
         if state == "finished":
+            self.keep_archived(spec)
             return "reused"
         if state == "unfinished":
             self.evodyn("evolve", "--resume", folder, "--threads", self.threads, "--quiet", log=log)
+            self.keep_archived(spec)
             return "resumed"
         if state == "stale":
             # A run of another config is kept beside, never silently overwritten.
@@ -136,6 +172,7 @@ class RunFolders:
             folder.rename(aside)
         self.runs_dir.mkdir(parents=True, exist_ok=True)
         self.evodyn("evolve", *self.options(spec), "--out", folder, "--threads", self.threads, "--quiet", log=log)
+        self.keep_archived(spec)
         return "started"
 
     def seconds(self, spec):
