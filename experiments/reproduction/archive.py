@@ -10,6 +10,8 @@ import lzma
 import os
 from pathlib import Path
 
+from .report import write_atomically
+
 FORMAT = "evodyn-run-archive"
 VERSION = 1
 # What the report reads of a finished run (reproduction/measures.py, study.py, runs.py).
@@ -32,14 +34,6 @@ def pack(folder):
     files["checkpoint.json"] = without_population(files["checkpoint.json"])
     document = {"format": FORMAT, "version": VERSION, "run": folder.name, "files": files}
     return lzma.compress(json.dumps(document, sort_keys=True).encode(), preset=9 | lzma.PRESET_EXTREME)
-
-
-def write_atomically(path, data):
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    temporary = path.with_name(path.name + ".tmp")
-    temporary.write_bytes(data)
-    os.replace(temporary, path)
 
 
 def save(folder, path):
