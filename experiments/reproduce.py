@@ -138,10 +138,14 @@ def main():
         return
     print(f"{len(specs)} runs at {a.scale} scale, {a.jobs} at a time with {threads} threads each", flush=True)
     failed = run_all(folders, specs, a.jobs, lambda line: print(line, flush=True))
+    if failed:
+        # A report written now would judge claims as "not run" for want of runs that a broken binary
+        # or config failed, and replace the good report and figures with it.
+        kept = "" if a.runs_only else "; the report and figures were not rewritten (leave the failing " \
+            "experiments out with --only to write them from the finished runs)"
+        sys.exit(f"reproduce: {len(failed)} runs failed: {', '.join(failed)}{kept}")
     if not a.runs_only:
         write_report(a.scale, evodyn, folders, runs_repo_dir, out, started)
-    if failed:
-        sys.exit(f"reproduce: {len(failed)} runs failed: {', '.join(failed)}")
 
 
 if __name__ == "__main__":
