@@ -15,6 +15,8 @@
 # Folders are named like experiments/reproduce.py's (chemotaxis_standard-seedN): with
 # OUT=experiments/runs/paper the reproduction's three standard runs are seeds 1-3 of this
 # acceptance, and the reverse.
+# On a fresh clone `python3 experiments/reproduce.py --scale paper --only chemotaxis_standard --runs-only`
+# restores those three from their committed archives (experiments/results/paper) first.
 set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -21,6 +21,9 @@
 # reproduction's rule (experiments/run_is_current.py).
 # Run folders are named like experiments/reproduce.py's (NAME-seedN): with OUT=experiments/runs/paper
 # and the paper's budgets, the reproduction reuses these runs and these reuse its runs.
+# The reproduction's finished runs are committed as archives (experiments/results/paper); on a fresh
+# clone `python3 experiments/reproduce.py --scale paper --only 'leg_*' 'walker_*' --runs-only` restores
+# them into experiments/runs/paper first, and this script then reuses them instead of evolving them.
 set -euo pipefail
 
 EVODYN=${EVODYN:-build/bin/evodyn}
