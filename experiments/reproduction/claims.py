@@ -81,6 +81,11 @@ def rate_text(k, n):
     return f"{k} of {n} (95% interval {100 * low:.0f}-{100 * high:.0f}%)"
 
 
+def counted(n, noun):
+    """'1 run', '3 runs'."""
+    return f"{n} {noun}{'' if n == 1 else 's'}"
+
+
 def count_verdict(k, n, paper_k, paper_n):
     """(verdict, p): reproduced when k of n is consistent with the paper's count and some run
     succeeded (none of three is consistent with two of three, but reproduces nothing); partly when

@@ -65,7 +65,8 @@ def tropotaxis(study):
 
 def near_patch(study, experiments=BILATERAL, prefix=""):
     dominant, rows = {}, []
-    for r in agents(study, experiments):
+    candidates = agents(study, experiments)
+    for r in candidates:
         b = study.behavior(r, STARTS)
         if b["success_fraction"] < SUCCESSFUL_AGENT:
             continue
@@ -74,8 +75,8 @@ def near_patch(study, experiments=BILATERAL, prefix=""):
         rows.append((r.name, f"{100 * b['success_fraction']:.0f}%", label, counts_text(b["near_patch_classes"])))
     seen = sorted({label for _, label, _ in dominant.values() if label in NEAR_CLASSES})
     numbers = table(["agent", "finds the patch", "usual near-patch class", "classes over all arrivals"], rows)
-    numbers += ["", f"{len(dominant)} agents find the patch from at least {SUCCESSFUL_AGENT:.0%} of starts; "
-                    f"paper classes seen as an agent's usual behaviour: {', '.join(seen) or 'none'}."]
+    numbers += ["", f"Agents that find the patch from at least {SUCCESSFUL_AGENT:.0%} of starts: {len(dominant)} of "
+                    f"{len(candidates)}; paper classes seen as an agent's usual behaviour: {', '.join(seen) or 'none'}."]
     panels = []
     for cls in NEAR_CLASSES:
         example = next(((r, t) for r, label, b in dominant.values() for t in b["trials"]
@@ -93,8 +94,8 @@ def near_patch(study, experiments=BILATERAL, prefix=""):
     figure = f"{prefix}fig2_near_patch.png"
     figures.save(study.figure(figure), panels, columns=2, width=760, row_height=380)
     verdict = REPRODUCED if len(seen) >= 3 else PARTLY if len(seen) == 2 else NOT
-    why = (f"{len(seen)} of the paper's four near-patch classes are the usual behaviour of some of the "
-           f"{len(dominant)} agents that find the patch")
+    why = (f"{len(seen)} of the paper's four near-patch classes {'is' if len(seen) == 1 else 'are'} the usual "
+           f"behaviour of some agent that finds the patch (agents that do: {len(dominant)} of {len(candidates)})")
     return Finding(verdict, why + ".", numbers, [figure])
 
 

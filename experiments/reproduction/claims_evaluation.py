@@ -5,7 +5,7 @@ import math
 import statistics
 
 from . import figures
-from .claims import Claim, Finding, NOT, NOT_RUN, PARTLY, REPRODUCED, number, rate_text, table, yes_no
+from .claims import Claim, Finding, NOT, NOT_RUN, PARTLY, REPRODUCED, counted, number, rate_text, table, yes_no
 from .claims_chemotaxis import STANDARD, paths
 from .claims_search import SOLVED
 from .gnuplot import Line
@@ -111,7 +111,7 @@ def few_starts(study):
             passed.append(passing_by(b))
             rows.append((name, r.name, f"{100 * solved[-1]:.0f}%", "-" if passed[-1] is None else f"{100 * passed[-1]:.0f}%"))
         solve[name], passes[name] = solved, [v for v in passed if v is not None]
-    labels = [(name, f"{n} point{'s' if n != '1' else ''}") for name in (*FEW, ENOUGH) for n in [name.rsplit("_", 1)[1]]]
+    labels = [(name, counted(int(name.rsplit("_", 1)[1]), "point")) for name in (*FEW, ENOUGH)]
     figures.save(study.figure("evaluation_few_starts.png"),
                  [figures.strip_panel("The general problem", f"patch found from {STARTS} random starts (%)",
                                       [(label, [100 * v for v in solve[name]]) for name, label in labels]),

@@ -1,7 +1,7 @@
 """Section 4, Figs. 4-8: the GA search against random sampling and single operators."""
 from . import figures, measures
-from .claims import (Claim, Finding, PARTLY, REPRODUCED, NOT, best_table, count_lines, count_rule, decide, number,
-                     rate_text, spread_text, table)
+from .claims import (Claim, Finding, PARTLY, REPRODUCED, NOT, best_table, count_lines, count_rule, counted, decide,
+                     number, rate_text, spread_text, table)
 
 SECTION = "4 An examination of the GA search"
 STANDARD, RANDOM, SELECTION, CROSSOVER = ("chemotaxis_standard", "chemotaxis_random", "chemotaxis_selection",
@@ -77,7 +77,7 @@ def random_sampling(study, random=RANDOM, prefix=""):
            PARTLY: "one of the two numbers matches",
            NOT: "neither the average nor the best matches"}[verdict]
     why += (f": average {spread_text(averages)}, best {spread_text(best)} after {spread_text(at)} samples "
-            f"({len(runs)} run{'s' if len(runs) != 1 else ''})")
+            f"({counted(len(runs), 'run')})")
     return Finding(verdict, why + ".", numbers, [fig])
 
 

@@ -5,7 +5,7 @@ from collections import Counter
 from pathlib import Path
 
 from . import plan
-from .claims import NOT, NOT_RUN, PARTLY, REPRODUCED, number, table
+from .claims import NOT, NOT_RUN, PARTLY, REPRODUCED, counted, number, table
 
 SCALE_TEXT = {
     "quick": "**Quick scale**: budgets far below the paper's (see the table), a smoke test of the whole "
@@ -102,7 +102,7 @@ def build_lines(runs, commit):
     builds = Counter(r.result["build"] for r in runs)
     if not builds or set(builds) == {commit}:
         return []
-    made = ", ".join(f"{build} ({n} run{'s' if n > 1 else ''})" for build, n in sorted(builds.items()))
+    made = ", ".join(f"{build} ({counted(n, 'run')})" for build, n in sorted(builds.items()))
     return [f"**Builds**: the runs were evolved by evodyn {made}, as each run's result.json records (\"-dirty\": "
             f"built from a working tree with uncommitted changes); a finished run is reused only while its config and "
             f"the fingerprint of the files it read are what the command's evodyn would run.", ""]
